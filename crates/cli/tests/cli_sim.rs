@@ -32,7 +32,7 @@ fn a_bad_vehicle_file_is_refused_with_the_field_named() {
         &file,
         "name = \"x\"\nmass_kg = -1.0\ncg_to_front_axle_m = 1.0\ncg_to_rear_axle_m = 1.5\n\
          front_cornering_stiffness_n_per_rad = 60000.0\nrear_cornering_stiffness_n_per_rad = 60000.0\n\
-         yaw_inertia_kgm2 = 1500.0\nsteering_ratio = 16.0\nwidth_m = 1.8\nlength_m = 4.5\n\
+         yaw_inertia_kg_m2 = 1500.0\nsteering_ratio = 16.0\nwidth_m = 1.8\nlength_m = 4.5\n\
          max_road_wheel_angle_rad = 0.6\n",
     )
     .unwrap();

@@ -33,19 +33,19 @@ const GRAVITY_MPS2: f64 = 9.81;
 #[serde(default, deny_unknown_fields)]
 pub struct SteeringModel {
     /// Steering-wheel inertia J_sw (kg m^2).
-    pub steering_wheel_inertia_kgm2: f64,
+    pub steering_wheel_inertia_kg_m2: f64,
     /// Steering-wheel viscous damping c_sw (Nm s/rad).
-    pub steering_wheel_damping_nms_per_rad: f64,
+    pub steering_wheel_damping_nm_s_per_rad: f64,
     /// Torsion-bar stiffness k_tb (Nm/rad).
     pub torsion_bar_stiffness_nm_per_rad: f64,
     /// Torsion-bar damping c_tb (Nm s/rad).
-    pub torsion_bar_damping_nms_per_rad: f64,
+    pub torsion_bar_damping_nm_s_per_rad: f64,
     /// Lower-column inertia J_c: column, worm, reflected motor, rack and road wheels (kg m^2).
-    pub column_inertia_kgm2: f64,
+    pub column_inertia_kg_m2: f64,
     /// Lower-column viscous damping c_c (Nm s/rad).
-    pub column_damping_nms_per_rad: f64,
+    pub column_damping_nm_s_per_rad: f64,
     /// Extra damping standing in for the Coulomb friction (Nm s/rad); 0 leaves friction out.
-    pub friction_equivalent_damping_nms_per_rad: f64,
+    pub friction_equivalent_damping_nm_s_per_rad: f64,
     /// Overall steering ratio i_s, steering-wheel angle over road-wheel angle (-).
     pub steering_ratio: f64,
     /// Vehicle mass (kg).
@@ -83,14 +83,14 @@ pub struct SteeringModel {
 impl Default for SteeringModel {
     fn default() -> Self {
         Self {
-            steering_wheel_inertia_kgm2: 0.04,
-            steering_wheel_damping_nms_per_rad: 0.02,
+            steering_wheel_inertia_kg_m2: 0.04,
+            steering_wheel_damping_nm_s_per_rad: 0.02,
             torsion_bar_stiffness_nm_per_rad: 143.0,
-            torsion_bar_damping_nms_per_rad: 0.05,
+            torsion_bar_damping_nm_s_per_rad: 0.05,
             // column 0.005 + motor 4.5e-4 * 18^2 through the worm + two road wheels 1.2 / 16^2.
-            column_inertia_kgm2: 0.005 + 4.5e-4 * 18.0 * 18.0 + 2.0 * 1.2 / (16.0 * 16.0),
-            column_damping_nms_per_rad: 0.6,
-            friction_equivalent_damping_nms_per_rad: 0.0,
+            column_inertia_kg_m2: 0.005 + 4.5e-4 * 18.0 * 18.0 + 2.0 * 1.2 / (16.0 * 16.0),
+            column_damping_nm_s_per_rad: 0.6,
+            friction_equivalent_damping_nm_s_per_rad: 0.0,
             steering_ratio: 16.0,
             mass_kg: 1800.0,
             cg_to_front_axle_m: 1.02,
@@ -124,14 +124,14 @@ impl SteeringModel {
     pub fn validate(&self) -> Result<(), MpcError> {
         let positive = [
             (
-                "steering_wheel_inertia_kgm2",
-                self.steering_wheel_inertia_kgm2,
+                "steering_wheel_inertia_kg_m2",
+                self.steering_wheel_inertia_kg_m2,
             ),
             (
                 "torsion_bar_stiffness_nm_per_rad",
                 self.torsion_bar_stiffness_nm_per_rad,
             ),
-            ("column_inertia_kgm2", self.column_inertia_kgm2),
+            ("column_inertia_kg_m2", self.column_inertia_kg_m2),
             ("steering_ratio", self.steering_ratio),
             ("mass_kg", self.mass_kg),
             ("cg_to_front_axle_m", self.cg_to_front_axle_m),
@@ -158,20 +158,20 @@ impl SteeringModel {
         }
         let non_negative = [
             (
-                "steering_wheel_damping_nms_per_rad",
-                self.steering_wheel_damping_nms_per_rad,
+                "steering_wheel_damping_nm_s_per_rad",
+                self.steering_wheel_damping_nm_s_per_rad,
             ),
             (
-                "torsion_bar_damping_nms_per_rad",
-                self.torsion_bar_damping_nms_per_rad,
+                "torsion_bar_damping_nm_s_per_rad",
+                self.torsion_bar_damping_nm_s_per_rad,
             ),
             (
-                "column_damping_nms_per_rad",
-                self.column_damping_nms_per_rad,
+                "column_damping_nm_s_per_rad",
+                self.column_damping_nm_s_per_rad,
             ),
             (
-                "friction_equivalent_damping_nms_per_rad",
-                self.friction_equivalent_damping_nms_per_rad,
+                "friction_equivalent_damping_nm_s_per_rad",
+                self.friction_equivalent_damping_nm_s_per_rad,
             ),
             ("pneumatic_trail_m", self.pneumatic_trail_m),
             ("mechanical_trail_m", self.mechanical_trail_m),
@@ -268,12 +268,12 @@ impl SteeringModel {
 
     /// The continuous-time model linearized at `speed_mps`.
     pub fn continuous(&self, speed_mps: f64) -> ContinuousModel {
-        let j_sw = self.steering_wheel_inertia_kgm2;
-        let j_c = self.column_inertia_kgm2;
+        let j_sw = self.steering_wheel_inertia_kg_m2;
+        let j_c = self.column_inertia_kg_m2;
         let k_tb = self.torsion_bar_stiffness_nm_per_rad;
-        let c_tb = self.torsion_bar_damping_nms_per_rad;
-        let c_sw = self.steering_wheel_damping_nms_per_rad;
-        let c_c = self.column_damping_nms_per_rad + self.friction_equivalent_damping_nms_per_rad;
+        let c_tb = self.torsion_bar_damping_nm_s_per_rad;
+        let c_sw = self.steering_wheel_damping_nm_s_per_rad;
+        let c_c = self.column_damping_nm_s_per_rad + self.friction_equivalent_damping_nm_s_per_rad;
         let k_rack = self.rack_stiffness_nm_per_rad(speed_mps);
         #[rustfmt::skip]
         let a = Matrix4::new(
@@ -300,8 +300,8 @@ impl SteeringModel {
     /// which the column does not see).
     pub fn continuous_column_held(&self, speed_mps: f64) -> ContinuousModel {
         let mut model = self.continuous(speed_mps);
-        let j_c = self.column_inertia_kgm2;
-        let c_c = self.column_damping_nms_per_rad + self.friction_equivalent_damping_nms_per_rad;
+        let j_c = self.column_inertia_kg_m2;
+        let c_c = self.column_damping_nm_s_per_rad + self.friction_equivalent_damping_nm_s_per_rad;
         model.a[(3, 0)] = 0.0;
         model.a[(3, 1)] = 0.0;
         model.a[(3, 2)] = -self.rack_stiffness_nm_per_rad(speed_mps) / j_c;
@@ -353,7 +353,7 @@ mod tests {
         // plant contract: K ~ 0.00584 rad/(m/s^2), front axle load ~ 10 990 N, J_c ~ 0.160.
         assert!((m.understeer_gradient_rad_per_mps2() - 0.00584).abs() < 1e-5);
         assert!((m.front_axle_load_n() - 10_990.0).abs() < 5.0);
-        assert!((m.column_inertia_kgm2 - 0.160).abs() < 1e-3);
+        assert!((m.column_inertia_kg_m2 - 0.160).abs() < 1e-3);
         m.validate().unwrap();
     }
 
@@ -396,7 +396,7 @@ mod tests {
         let w = nalgebra::Vector2::new(7.0, t_tb + t_col);
         let dx = c.a * x + c.b * u + c.e * w;
         let k = m.rack_stiffness_nm_per_rad(v);
-        let expected = (u + t_tb + t_col - k * angle - 0.6 * omega) / m.column_inertia_kgm2;
+        let expected = (u + t_tb + t_col - k * angle - 0.6 * omega) / m.column_inertia_kg_m2;
         assert!((dx[3] - expected).abs() < 1e-9, "{} vs {expected}", dx[3]);
         assert!((dx[2] - omega).abs() < 1e-12);
         // The steady-state assist zeroes the column acceleration at rest.
@@ -435,10 +435,10 @@ mod tests {
     #[test]
     fn validate_names_the_bad_field() {
         let m = SteeringModel {
-            column_inertia_kgm2: f64::NAN,
+            column_inertia_kg_m2: f64::NAN,
             ..SteeringModel::default()
         };
         let err = m.validate().unwrap_err();
-        assert!(err.to_string().contains("column_inertia_kgm2"), "{err}");
+        assert!(err.to_string().contains("column_inertia_kg_m2"), "{err}");
     }
 }

@@ -46,7 +46,7 @@ impl ObserverGain {
         let mut input = Vector6::<f64>::zeros();
         input.fixed_view_mut::<4, 1>(0, 0).copy_from(&d.b);
         let k_tb = model.torsion_bar_stiffness_nm_per_rad;
-        let c_tb = model.torsion_bar_damping_nms_per_rad;
+        let c_tb = model.torsion_bar_damping_nm_s_per_rad;
         #[rustfmt::skip]
         let measurement = Matrix3x6::new(
             1.0,  0.0,  0.0,   0.0,   0.0, 0.0,
@@ -104,7 +104,7 @@ impl ObserverGain {
             rate,
             angle - torque / model.torsion_bar_stiffness_nm_per_rad,
             rate,
-            torque + model.steering_wheel_damping_nms_per_rad * rate,
+            torque + model.steering_wheel_damping_nm_s_per_rad * rate,
             0.0,
         )
     }

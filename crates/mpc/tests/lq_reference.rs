@@ -135,7 +135,7 @@ fn unconstrained_moves_match_the_riccati_recursion() {
                 fallback_assist_torque_nm: f64::NAN,
             });
             // First step: no twist-rate history, so the column state is the static twist.
-            let hand = torsion + model.steering_wheel_damping_nms_per_rad * rate;
+            let hand = torsion + model.steering_wheel_damping_nm_s_per_rad * rate;
             let x0 = [angle, rate, angle - torsion / k_tb, rate];
             let steady = model.rack_stiffness_nm_per_rad(speed) * (target - hand / k_tb) - hand;
             let case = Case {

@@ -224,8 +224,8 @@ impl Plant {
         let delta = self.road_wheel_angle_rad(&self.state);
         let jacking = v.front_axle_load_n() * e.jacking_lever_m * (1.0 - delta.cos());
         let twist_stiffness = 2.0 * e.tire_twist_stiffness_nm_per_rad;
-        0.5 * e.steering_wheel_inertia_kgm2 * s.steering_wheel_rate_radps.powi(2)
-            + 0.5 * e.column_inertia_kgm2 * s.column_rate_radps.powi(2)
+        0.5 * e.steering_wheel_inertia_kg_m2 * s.steering_wheel_rate_radps.powi(2)
+            + 0.5 * e.column_inertia_kg_m2 * s.column_rate_radps.powi(2)
             + 0.5 * e.torsion_bar_stiffness_nm_per_rad * twist * twist
             + jacking
             + 0.5 * s.tire_twist_torque_nm.powi(2) / twist_stiffness
@@ -244,7 +244,7 @@ impl Plant {
 
         let torsion_bar_torque_nm = e.torsion_bar_stiffness_nm_per_rad
             * (st.steering_wheel_angle_rad - st.column_angle_rad)
-            + e.torsion_bar_damping_nms_per_rad
+            + e.torsion_bar_damping_nm_s_per_rad
                 * (st.steering_wheel_rate_radps - st.column_rate_radps);
 
         // Road torque about the kingpins, positive pushing the wheels left.
@@ -334,8 +334,8 @@ fn steering_wheel_accel(
 ) -> f64 {
     (input.hand_torque_nm
         - torsion_bar_torque_nm
-        - e.steering_wheel_damping_nms_per_rad * st.steering_wheel_rate_radps)
-        / e.steering_wheel_inertia_kgm2
+        - e.steering_wheel_damping_nm_s_per_rad * st.steering_wheel_rate_radps)
+        / e.steering_wheel_inertia_kg_m2
 }
 
 /// Angular acceleration of the lower column.
@@ -349,9 +349,9 @@ fn column_accel(
 ) -> f64 {
     (torsion_bar_torque_nm + st.assist_torque_nm
         - friction_nm
-        - e.column_damping_nms_per_rad * st.column_rate_radps
+        - e.column_damping_nm_s_per_rad * st.column_rate_radps
         + kingpin_torque_nm / ratio)
-        / e.column_inertia_kgm2
+        / e.column_inertia_kg_m2
 }
 
 fn add(s: &PlantState, k: &Rates, h: f64) -> PlantState {

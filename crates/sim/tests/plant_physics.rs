@@ -227,7 +227,7 @@ fn coasting_at_speed_kinetic_energy_never_grows() {
         let b = p.state().body;
         let c = &p.config().vehicle;
         0.5 * c.mass_kg * (b.vx_mps * b.vx_mps + b.vy_mps * b.vy_mps)
-            + 0.5 * c.yaw_inertia_kgm2 * b.yaw_rate_radps * b.yaw_rate_radps
+            + 0.5 * c.yaw_inertia_kg_m2 * b.yaw_rate_radps * b.yaw_rate_radps
     };
     let mut last = ke(&p);
     for _ in 0..5000 {

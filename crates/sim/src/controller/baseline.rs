@@ -16,7 +16,7 @@ pub struct BaselineConfig {
     /// Quadratic boost gain (assist Nm per Nm^2 above the deadband).
     pub boost_quadratic_gain_per_nm: [f64; 8],
     /// Assist damping on the steering-wheel rate.
-    pub damping_nms_per_rad: [f64; 8],
+    pub damping_nm_s_per_rad: [f64; 8],
     /// Active-return stiffness on the steering-wheel angle.
     pub return_gain_nm_per_rad: [f64; 8],
     /// Active-return torque limit.
@@ -34,7 +34,7 @@ impl Default for BaselineConfig {
             boost_deadband_nm: 0.5,
             boost_linear_gain: [1.5, 1.3, 1.1, 0.9, 0.75, 0.6, 0.5, 0.45],
             boost_quadratic_gain_per_nm: [1.2, 0.8, 0.4, 0.2, 0.1, 0.05, 0.04, 0.03],
-            damping_nms_per_rad: [0.02, 0.05, 0.08, 0.1, 0.12, 0.14, 0.15, 0.16],
+            damping_nm_s_per_rad: [0.02, 0.05, 0.08, 0.1, 0.12, 0.14, 0.15, 0.16],
             return_gain_nm_per_rad: [0.5, 2.0, 1.5, 1.0, 0.5, 0.3, 0.2, 0.2],
             return_limit_nm: 2.0,
             return_fade_torque_nm: 1.5,
@@ -89,7 +89,7 @@ impl EpsController for BaselineController {
         let v_kph = s.speed_mps * 3.6;
         let boost = self.boost_nm(s.torsion_bar_torque_nm, s.speed_mps);
         let damping =
-            -interp(&c.speeds_kph, &c.damping_nms_per_rad, v_kph) * s.steering_wheel_rate_radps;
+            -interp(&c.speeds_kph, &c.damping_nm_s_per_rad, v_kph) * s.steering_wheel_rate_radps;
         let fade = (1.0 - s.torsion_bar_torque_nm.abs() / c.return_fade_torque_nm).clamp(0.0, 1.0);
         let k_ret = interp(&c.speeds_kph, &c.return_gain_nm_per_rad, v_kph);
         let ret = (-k_ret * s.steering_wheel_angle_rad)

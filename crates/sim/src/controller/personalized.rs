@@ -35,12 +35,12 @@ pub fn core_vehicle_parameters(plant: &PlantConfig) -> VehicleParameters {
         tire_twist_radius_m: e.tire_twist_radius_m,
         tire_twist_relaxation_m: e.tire_twist_relaxation_length_m,
         design_mu: 1.0,
-        steering_wheel_inertia_kg_m2: e.steering_wheel_inertia_kgm2,
-        steering_wheel_damping_nm_s_per_rad: e.steering_wheel_damping_nms_per_rad,
+        steering_wheel_inertia_kg_m2: e.steering_wheel_inertia_kg_m2,
+        steering_wheel_damping_nm_s_per_rad: e.steering_wheel_damping_nm_s_per_rad,
         torsion_bar_stiffness_nm_per_rad: e.torsion_bar_stiffness_nm_per_rad,
-        torsion_bar_damping_nm_s_per_rad: e.torsion_bar_damping_nms_per_rad,
-        column_inertia_kg_m2: e.column_inertia_kgm2,
-        column_damping_nm_s_per_rad: e.column_damping_nms_per_rad,
+        torsion_bar_damping_nm_s_per_rad: e.torsion_bar_damping_nm_s_per_rad,
+        column_inertia_kg_m2: e.column_inertia_kg_m2,
+        column_damping_nm_s_per_rad: e.column_damping_nm_s_per_rad,
         motor_lag_s: e.motor_lag_s,
     }
 }

@@ -47,12 +47,12 @@ pub fn mpc_steering_model(plant: &PlantConfig) -> SteeringModel {
     let v = &plant.vehicle;
     let e = &plant.eps;
     SteeringModel {
-        steering_wheel_inertia_kgm2: e.steering_wheel_inertia_kgm2,
-        steering_wheel_damping_nms_per_rad: e.steering_wheel_damping_nms_per_rad,
+        steering_wheel_inertia_kg_m2: e.steering_wheel_inertia_kg_m2,
+        steering_wheel_damping_nm_s_per_rad: e.steering_wheel_damping_nm_s_per_rad,
         torsion_bar_stiffness_nm_per_rad: e.torsion_bar_stiffness_nm_per_rad,
-        torsion_bar_damping_nms_per_rad: e.torsion_bar_damping_nms_per_rad,
-        column_inertia_kgm2: e.column_inertia_kgm2,
-        column_damping_nms_per_rad: e.column_damping_nms_per_rad,
+        torsion_bar_damping_nm_s_per_rad: e.torsion_bar_damping_nm_s_per_rad,
+        column_inertia_kg_m2: e.column_inertia_kg_m2,
+        column_damping_nm_s_per_rad: e.column_damping_nm_s_per_rad,
         steering_ratio: v.steering_ratio,
         mass_kg: v.mass_kg,
         cg_to_front_axle_m: v.cg_to_front_axle_m,

@@ -9,19 +9,19 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct EpsParams {
     /// Steering-wheel inertia. Parmar & Hung EPS model 0.04; MathWorks systune EPS example 0.044.
-    pub steering_wheel_inertia_kgm2: f64,
+    pub steering_wheel_inertia_kg_m2: f64,
     /// Viscous damping of the upper column bearing.
-    pub steering_wheel_damping_nms_per_rad: f64,
+    pub steering_wheel_damping_nm_s_per_rad: f64,
     /// Torsion-bar stiffness, 143 Nm/rad = 2.5 Nm/deg (MathWorks systune EPS example).
     pub torsion_bar_stiffness_nm_per_rad: f64,
     /// Torsion-bar internal damping.
-    pub torsion_bar_damping_nms_per_rad: f64,
+    pub torsion_bar_damping_nm_s_per_rad: f64,
     /// Everything below the torsion bar, reflected to the column: column 0.005, motor
     /// 4.5e-4 kg m^2 (Parmar & Hung) through the 18:1 worm (x 324), two road wheels of 1.2 kg m^2
     /// about their kingpins through ratio 16 (/ 256).
-    pub column_inertia_kgm2: f64,
+    pub column_inertia_kg_m2: f64,
     /// Viscous damping below the torsion bar, reflected to the column (motor, gear, rack).
-    pub column_damping_nms_per_rad: f64,
+    pub column_damping_nm_s_per_rad: f64,
     /// Coulomb friction of column and rack at the column. Service data: column rotating torque
     /// <= 1.25 Nm, pinion 0.6-1.3 Nm.
     pub coulomb_friction_nm: f64,
@@ -53,12 +53,12 @@ pub struct EpsParams {
 impl Default for EpsParams {
     fn default() -> Self {
         EpsParams {
-            steering_wheel_inertia_kgm2: 0.04,
-            steering_wheel_damping_nms_per_rad: 0.02,
+            steering_wheel_inertia_kg_m2: 0.04,
+            steering_wheel_damping_nm_s_per_rad: 0.02,
             torsion_bar_stiffness_nm_per_rad: 143.0,
-            torsion_bar_damping_nms_per_rad: 0.05,
-            column_inertia_kgm2: 0.005 + 4.5e-4 * 18.0 * 18.0 + 2.0 * 1.2 / 256.0,
-            column_damping_nms_per_rad: 0.6,
+            torsion_bar_damping_nm_s_per_rad: 0.05,
+            column_inertia_kg_m2: 0.005 + 4.5e-4 * 18.0 * 18.0 + 2.0 * 1.2 / 256.0,
+            column_damping_nm_s_per_rad: 0.6,
             coulomb_friction_nm: 1.0,
             friction_smoothing_radps: 0.02,
             motor_lag_s: 0.001,

@@ -120,7 +120,7 @@ pub fn body_rates(
     let fyf = fiala_force_from_tan_n(tan_alpha_f, cf, road.mu, fz_f);
     let fyr = fiala_force_from_tan_n(-y_r, p.rear_cornering_stiffness_n_per_rad, road.mu, fz_r);
     let dvy_dyn = (fyf * cos_d + fyr) / m - vx * s.yaw_rate_radps;
-    let dr_dyn = (lf * fyf * cos_d - lr * fyr) / p.yaw_inertia_kgm2;
+    let dr_dyn = (lf * fyf * cos_d - lr * fyr) / p.yaw_inertia_kg_m2;
 
     // Kinematic bicycle: no slip, yaw rate v tan(delta) / L, CG side-slip from the rear axle.
     let r_kin = vx * tan_d / l;

@@ -23,7 +23,7 @@ pub struct VehicleParams {
     /// Rear axle cornering stiffness (both tires).
     pub rear_cornering_stiffness_n_per_rad: f64,
     /// Yaw moment of inertia.
-    pub yaw_inertia_kgm2: f64,
+    pub yaw_inertia_kg_m2: f64,
     /// Overall steering ratio, steering-wheel angle over road-wheel angle.
     pub steering_ratio: f64,
     /// Body width, for cone-gate widths and hit detection.
@@ -98,7 +98,7 @@ impl VehicleParams {
             cg_to_rear_axle_m: 1.68,
             front_cornering_stiffness_n_per_rad: 68_000.0,
             rear_cornering_stiffness_n_per_rad: 64_000.0,
-            yaw_inertia_kgm2: 1536.7,
+            yaw_inertia_kg_m2: 1536.7,
             steering_ratio: 16.0,
             // Not in Table 3: a mid-size car.
             width_m: 1.85,
@@ -146,7 +146,7 @@ impl VehicleParams {
             cg_to_rear_axle_m: cg_rear_m,
             front_cornering_stiffness_n_per_rad: cf,
             rear_cornering_stiffness_n_per_rad: cr,
-            yaw_inertia_kgm2: 2500.0 * mass_kg / m_ref * (wheelbase_m / 2.70).powi(2),
+            yaw_inertia_kg_m2: 2500.0 * mass_kg / m_ref * (wheelbase_m / 2.70).powi(2),
             steering_ratio: 16.88,
             width_m: 1.85,
             length_m: 4.60,
@@ -209,7 +209,7 @@ impl VehicleParams {
                 "rear_cornering_stiffness_n_per_rad",
                 self.rear_cornering_stiffness_n_per_rad,
             ),
-            ("yaw_inertia_kgm2", self.yaw_inertia_kgm2),
+            ("yaw_inertia_kg_m2", self.yaw_inertia_kg_m2),
             ("steering_ratio", self.steering_ratio),
             ("width_m", self.width_m),
             ("length_m", self.length_m),
@@ -318,9 +318,9 @@ mod tests {
         let neg = good.replace("mass_kg = 1800.0", "mass_kg = -5.0");
         let e = VehicleParams::from_toml_str(&neg, "x.toml").unwrap_err();
         assert!(e.to_string().contains("mass_kg"), "{e}");
-        let nan = good.replace("yaw_inertia_kgm2 = 1536.7", "yaw_inertia_kgm2 = nan");
+        let nan = good.replace("yaw_inertia_kg_m2 = 1536.7", "yaw_inertia_kg_m2 = nan");
         let e = VehicleParams::from_toml_str(&nan, "x.toml").unwrap_err();
-        assert!(e.to_string().contains("yaw_inertia_kgm2"), "{e}");
+        assert!(e.to_string().contains("yaw_inertia_kg_m2"), "{e}");
         let missing: String = good
             .lines()
             .filter(|l| !l.starts_with("steering_ratio"))
