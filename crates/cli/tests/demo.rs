@@ -13,7 +13,7 @@ use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 use steerfeel_core::calibration::{TABLE2_KD_S, TABLE2_KP};
-use steerfeel_core::tuning::{margins, Hands, LoopController, SteeringModel};
+use steerfeel_core::tuning::{margins, Hands, LoopController, LoopPlantModel};
 use steerfeel_core::{Calibration, Style, VehicleParameters};
 use steerfeel_sim::controller::PersonalizedController;
 use steerfeel_sim::driver::style_params::StyleParams;
@@ -332,8 +332,8 @@ fn summary_numbers_equal_the_libraries_computed_independently() {
         assert_eq!(row["speed_kph"].as_f64(), Some(i as f64 * 5.0));
         for (key, c) in [("ours", &cal), ("table2", &table2)] {
             let ctrl = LoopController::from_calibration(c, v);
-            let off = margins(&SteeringModel::new(p, v, Hands::Off, 0.001), &ctrl);
-            let on = margins(&SteeringModel::new(p, v, Hands::RELAXED, 0.001), &ctrl);
+            let off = margins(&LoopPlantModel::new(p, v, Hands::Off, 0.001), &ctrl);
+            let on = margins(&LoopPlantModel::new(p, v, Hands::RELAXED, 0.001), &ctrl);
             let r = &row[key];
             same(&r["phase_margin_hands_off_deg"], off.phase_margin_deg);
             same(&r["phase_margin_hands_on_deg"], on.phase_margin_deg);

@@ -123,7 +123,7 @@ impl Hands {
 
 /// Linear steering-system model at one speed.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SteeringModel {
+pub struct LoopPlantModel {
     /// Physical parameters.
     pub vehicle: VehicleParameters,
     /// Speed, m/s.
@@ -136,7 +136,7 @@ pub struct SteeringModel {
     pub delay_s: f64,
 }
 
-impl SteeringModel {
+impl LoopPlantModel {
     /// The model at `speed_mps` with the defaults: 10 rad/s chassis bandwidth, half-period delay.
     pub fn new(vehicle: VehicleParameters, speed_mps: f64, hands: Hands, dt_s: f64) -> Self {
         Self {
@@ -199,7 +199,7 @@ impl LoopController {
 
 /// Open-loop transfer function of the position loop at angular frequency `w_radps` (broken at the
 /// controller output, negative feedback convention: closed loop is L/(1+L)).
-pub fn loop_gain(model: &SteeringModel, ctrl: &LoopController, w_radps: f64) -> Complex {
+pub fn loop_gain(model: &LoopPlantModel, ctrl: &LoopController, w_radps: f64) -> Complex {
     let p = &model.vehicle;
     let s = Complex::new(0.0, w_radps);
     let one = Complex::real(1.0);
@@ -343,7 +343,7 @@ pub fn margins_of(
 }
 
 /// Margins of the position loop of `model` with `ctrl`, swept over 1e-4 .. 20 000 rad/s.
-pub fn margins(model: &SteeringModel, ctrl: &LoopController) -> Margins {
+pub fn margins(model: &LoopPlantModel, ctrl: &LoopController) -> Margins {
     margins_of(
         |w| loop_gain(model, ctrl, w),
         1e-4,
@@ -402,8 +402,8 @@ pub fn tune(
     dt_s: f64,
 ) -> TuneReport {
     let ctrl = LoopController::from_calibration(cal, speed_mps);
-    let off = SteeringModel::new(*vehicle, speed_mps, Hands::Off, dt_s);
-    let on = SteeringModel::new(*vehicle, speed_mps, Hands::RELAXED, dt_s);
+    let off = LoopPlantModel::new(*vehicle, speed_mps, Hands::Off, dt_s);
+    let on = LoopPlantModel::new(*vehicle, speed_mps, Hands::RELAXED, dt_s);
     let designed = design_gains(
         vehicle,
         ctrl.feedback_stiffness_nm_per_rad,
@@ -464,7 +464,7 @@ mod tests {
             let v = kph / 3.6;
             let ctrl = LoopController::from_calibration(&cal, v);
             for hands in [Hands::Off, Hands::RELAXED] {
-                let m = margins(&SteeringModel::new(p, v, hands, 0.001), &ctrl);
+                let m = margins(&LoopPlantModel::new(p, v, hands, 0.001), &ctrl);
                 assert!(m.stable, "{kph} km/h {hands:?}: unstable {m:?}");
                 assert!(m.gain_margin_db >= 6.0, "{kph} km/h {hands:?}: {m:?}");
                 assert!(m.phase_margin_deg >= 45.0, "{kph} km/h {hands:?}: {m:?}");
@@ -481,7 +481,7 @@ mod tests {
         cal.position_loop.kd_s[0] = crate::calibration::TABLE2_KD_S[0];
         let ctrl = LoopController::from_calibration(&cal, 0.0);
         let m = margins(
-            &SteeringModel::new(VehicleParameters::paper(), 0.0, Hands::RELAXED, 0.001),
+            &LoopPlantModel::new(VehicleParameters::paper(), 0.0, Hands::RELAXED, 0.001),
             &ctrl,
         );
         assert!(m.phase_margin_deg < 45.0, "{m:?}");

@@ -10,7 +10,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use steerfeel_core::tuning::{loop_gain, margins_of, Hands, LoopController, SteeringModel};
+use steerfeel_core::tuning::{loop_gain, margins_of, Hands, LoopController, LoopPlantModel};
 use steerfeel_core::{Calibration, VehicleParameters};
 
 fn workspace() -> PathBuf {
@@ -35,7 +35,7 @@ fn position_loop_margins_agree_with_python_control() {
     let cal = Calibration::default();
     let p = VehicleParameters::paper();
     let v = 100.0 / 3.6;
-    let model = SteeringModel::new(p, v, Hands::Off, 0.001);
+    let model = LoopPlantModel::new(p, v, Hands::Off, 0.001);
     let ctrl = LoopController::from_calibration(&cal, v);
     let (w_min, w_max, n): (f64, f64, usize) = (1e-2, 2e4, 6000);
     let omega: Vec<f64> = (0..n)

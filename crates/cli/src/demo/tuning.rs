@@ -4,7 +4,7 @@
 
 use serde::Serialize;
 use steerfeel_core::calibration::{TABLE2_KD_S, TABLE2_KP};
-use steerfeel_core::tuning::{margins, Hands, LoopController, Margins, SteeringModel};
+use steerfeel_core::tuning::{margins, Hands, LoopController, LoopPlantModel, Margins};
 use steerfeel_core::Calibration;
 use steerfeel_sim::controller::personalized::{core_vehicle_parameters, CONTROL_PERIOD_S};
 use steerfeel_sim::plant::PlantConfig;
@@ -83,7 +83,7 @@ fn point(cal: &Calibration, plant: &PlantConfig, speed_mps: f64) -> LoopPoint {
     let ctrl = LoopController::from_calibration(cal, speed_mps);
     let m = |hands| -> Margins {
         margins(
-            &SteeringModel::new(vehicle, speed_mps, hands, CONTROL_PERIOD_S),
+            &LoopPlantModel::new(vehicle, speed_mps, hands, CONTROL_PERIOD_S),
             &ctrl,
         )
     };
