@@ -6,7 +6,7 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use steerfeel_core::{step, Calibration, ControllerState, StepInput, Style};
 
 fn bench_step(c: &mut Criterion) {
-    let config = match Calibration::default().compile(0.001) {
+    let config = match steerfeel_core::ControllerConfig::new(&Calibration::default(), 0.001) {
         Ok(c) => c,
         Err(e) => panic!("default calibration must compile: {e}"),
     };

@@ -12,7 +12,7 @@ fn main() {
         .nth(1)
         .and_then(|a| a.parse().ok())
         .unwrap_or(1000);
-    let config = match Calibration::default().compile(0.001) {
+    let config = match steerfeel_core::ControllerConfig::new(&Calibration::default(), 0.001) {
         Ok(c) => c,
         Err(e) => panic!("default calibration must compile: {e}"),
     };

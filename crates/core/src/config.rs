@@ -1,8 +1,9 @@
 //! The compiled, validated, immutable configuration that [`crate::step`] runs: the calibration plus
 //! the controller period and the filter coefficients derived from it. Built only by
-//! [`crate::Calibration::compile`], so holding one proves the calibration passed validation.
+//! [`ControllerConfig::new`], which validates, so holding one proves the calibration passed.
 
 use crate::calibration::Calibration;
+use crate::error::CalibrationError;
 use crate::filters::lowpass_coefficient;
 
 /// Validated calibration compiled for one controller period.
@@ -19,7 +20,17 @@ pub struct ControllerConfig {
 }
 
 impl ControllerConfig {
-    pub(crate) fn from_validated(calibration: Calibration, dt_s: f64) -> Self {
+    /// Validates `calibration`, then compiles it for a fixed controller period `dt_s` (1 ms on the
+    /// ECU).
+    pub fn new(calibration: &Calibration, dt_s: f64) -> Result<Self, CalibrationError> {
+        if !dt_s.is_finite() || dt_s <= 0.0 || dt_s > 0.1 {
+            return Err(CalibrationError::TimeStep);
+        }
+        calibration.validate()?;
+        Ok(Self::from_validated(*calibration, dt_s))
+    }
+
+    fn from_validated(calibration: Calibration, dt_s: f64) -> Self {
         let c = &calibration;
         let recovery = libm::ceil(c.input_limits.recovery_time_s / dt_s);
         Self {

@@ -1,7 +1,58 @@
 //! Input plausibility: every input must be finite and inside [`InputLimits`]. The first failure is
 //! reported by field and kind, and the step then enters its safe ramp-down.
 
-use crate::calibration::InputLimits;
+use crate::error::CalibrationError;
+use crate::input::StepInput;
+use crate::validate::Fields;
+
+/// Plausibility limits of the inputs; outside them the step faults.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct InputLimits {
+    /// Largest |torsion-bar torque|, Nm (sensor range).
+    pub max_torque_nm: f64,
+    /// Largest |steering-wheel angle|, rad.
+    pub max_angle_rad: f64,
+    /// Largest |steering-wheel rate|, rad/s.
+    pub max_rate_radps: f64,
+    /// Largest |speed|, m/s (reverse counts by magnitude).
+    pub max_speed_mps: f64,
+    /// Largest |lateral acceleration|, m/s^2.
+    pub max_lateral_accel_mps2: f64,
+    /// Largest |yaw rate|, rad/s.
+    pub max_yaw_rate_radps: f64,
+    /// Time all inputs must stay valid before control resumes after a fault, s.
+    pub recovery_time_s: f64,
+}
+
+impl Default for InputLimits {
+    fn default() -> Self {
+        Self {
+            max_torque_nm: 40.0,
+            max_angle_rad: 12.0,
+            max_rate_radps: 40.0,
+            max_speed_mps: 90.0,
+            max_lateral_accel_mps2: 30.0,
+            max_yaw_rate_radps: 5.0,
+            recovery_time_s: 0.1,
+        }
+    }
+}
+
+impl InputLimits {
+    /// Checks every field; the error names the first bad one under `section`.
+    pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
+        let f = Fields::new(section);
+        f.positive("max_torque_nm", self.max_torque_nm)?;
+        f.positive("max_angle_rad", self.max_angle_rad)?;
+        f.positive("max_rate_radps", self.max_rate_radps)?;
+        f.positive("max_speed_mps", self.max_speed_mps)?;
+        f.positive("max_lateral_accel_mps2", self.max_lateral_accel_mps2)?;
+        f.positive("max_yaw_rate_radps", self.max_yaw_rate_radps)?;
+        f.non_negative("recovery_time_s", self.recovery_time_s)
+    }
+}
 
 /// Which input was bad.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -58,7 +109,7 @@ fn check(value: f64, max_abs: f64, field: InputField) -> Result<(), InputFault> 
 }
 
 /// Checks all inputs, in the order of [`crate::StepInput`]'s fields.
-pub fn check_input(limits: &InputLimits, input: &crate::StepInput) -> Result<(), InputFault> {
+pub fn check_input(limits: &InputLimits, input: &StepInput) -> Result<(), InputFault> {
     check(
         input.torsion_bar_torque_nm,
         limits.max_torque_nm,

@@ -11,9 +11,148 @@
 //! styles toward the requested one at `1 / blend_time_s` per second, and the target is the weighted
 //! sum of the three maps.
 
-use crate::calibration::{FeelCalibration, FeelMapCalibration};
+use crate::error::CalibrationError;
+use crate::schedule::{SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
 use crate::table::interp1;
+use crate::validate::Fields;
+use crate::vehicle::GRAVITY_MPS2;
 use crate::Style;
+
+/// One style's feel map: intended torque to target intensity, over [`FeelCalibration`]'s speeds.
+/// `a = sign(T) a_sat tanh(max(|T| - deadband, 0) / (gradient a_sat))`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct FeelMapCalibration {
+    /// Intended torque below which the target is zero, Nm.
+    pub deadband_nm: [f64; SCHEDULE_POINTS],
+    /// Torque per intensity just outside the deadband, Nm per m/s^2 (x 9.81 = Nm/g).
+    pub gradient_nm_per_mps2: [f64; SCHEDULE_POINTS],
+    /// Intensity the map saturates at, m/s^2.
+    pub saturation_mps2: [f64; SCHEDULE_POINTS],
+}
+
+/// The three feel maps and how style changes blend.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct FeelCalibration {
+    /// Speed breakpoints of the maps, m/s.
+    pub speed_breakpoints_mps: [f64; SCHEDULE_POINTS],
+    /// Aggressive style: heavier, firmer.
+    pub aggressive: FeelMapCalibration,
+    /// Normal style.
+    pub normal: FeelMapCalibration,
+    /// Conservative style: lighter.
+    pub conservative: FeelMapCalibration,
+    /// Time to move fully from one style's map to another's, s.
+    pub blend_time_s: f64,
+    /// Virtual steering-wheel inertia, kg m^2. The target intensity follows the map through a
+    /// second-order filter whose natural frequency is `1/sqrt(J_v g)`, g being the map's angle per
+    /// torque at 0 g, so the wheel renders a mass-spring of inertia `J_v` to the driver. `J_v` larger
+    /// than the driver's arm inertia keeps the driver-wheel loop stable whatever the grip.
+    pub virtual_inertia_kg_m2: f64,
+    /// Damping ratio of that filter.
+    pub virtual_damping_ratio: f64,
+    /// Upper bound of its natural frequency, rad/s.
+    pub virtual_max_frequency_radps: f64,
+    /// Transient damping of the virtual wheel, Nm s/rad at the wheel, acting on the wheel rate
+    /// high-passed at `virtual_transient_corner_radps`. It damps the mode the virtual inertia forms
+    /// with a stiff hold (hand or steering robot) on the torsion bar, about
+    /// `sqrt(k_tb / J_v)`, while the slow on-center weave feels almost none of it.
+    pub virtual_transient_damping_nm_s_per_rad: f64,
+    /// Corner of that high-pass, rad/s.
+    pub virtual_transient_corner_radps: f64,
+}
+
+impl FeelMapCalibration {
+    /// Speed-scheduled map from three numbers: deadband, the gradient at speed, and a factor for
+    /// the low-speed gradient. The gradient ramps from `low_speed_factor * gradient` at 0-20 km/h
+    /// to `gradient` at 80 km/h and above, because at parking speed the intensity is the
+    /// kinematic equivalent (see [`crate::intensity`]), where a lighter wheel is wanted.
+    pub fn scheduled(deadband_nm: f64, gradient_nm_per_mps2: f64, low_speed_factor: f64) -> Self {
+        let mut gradient = [0.0; SCHEDULE_POINTS];
+        // 0, 20, 40, 60, 80, 100, 120, 140 km/h
+        let shape = [0.0, 0.0, 0.35, 0.7, 1.0, 1.0, 1.0, 1.0];
+        for (g, s) in gradient.iter_mut().zip(shape) {
+            *g = gradient_nm_per_mps2 * (low_speed_factor + (1.0 - low_speed_factor) * s);
+        }
+        Self {
+            deadband_nm: [deadband_nm; SCHEDULE_POINTS],
+            gradient_nm_per_mps2: gradient,
+            saturation_mps2: [10.0; SCHEDULE_POINTS],
+        }
+    }
+
+    /// Aggressive preset: 27 Nm/g at 0 g (80 km/h and up), no deadband. See the README.
+    pub fn aggressive() -> Self {
+        Self::scheduled(0.0, 27.0 / GRAVITY_MPS2, 0.6)
+    }
+
+    /// Normal preset: 19 Nm/g at 0 g (80 km/h and up), no deadband. See the README.
+    pub fn normal() -> Self {
+        Self::scheduled(0.0, 19.0 / GRAVITY_MPS2, 0.6)
+    }
+
+    /// Conservative preset: 13 Nm/g at 0 g (80 km/h and up), no deadband. See the README.
+    pub fn conservative() -> Self {
+        Self::scheduled(0.0, 13.0 / GRAVITY_MPS2, 0.6)
+    }
+}
+
+impl FeelMapCalibration {
+    /// Checks every field; the error names the first bad one under `fields`.
+    pub fn validate(&self, fields: Fields) -> Result<(), CalibrationError> {
+        fields.all_non_negative("deadband_nm", &self.deadband_nm)?;
+        fields.all_positive("gradient_nm_per_mps2", &self.gradient_nm_per_mps2)?;
+        fields.all_positive("saturation_mps2", &self.saturation_mps2)
+    }
+}
+
+impl Default for FeelCalibration {
+    /// The three presets over Table 2's speeds, blended over 2 s, with the virtual wheel's defaults.
+    fn default() -> Self {
+        Self {
+            speed_breakpoints_mps: SCHEDULE_SPEEDS_MPS,
+            aggressive: FeelMapCalibration::aggressive(),
+            normal: FeelMapCalibration::normal(),
+            conservative: FeelMapCalibration::conservative(),
+            blend_time_s: 2.0,
+            // Arms weigh in at a few hundredths of kg m^2 at the rim; 0.15 leaves a margin of three.
+            virtual_inertia_kg_m2: 0.15,
+            virtual_damping_ratio: 0.5,
+            virtual_max_frequency_radps: 20.0,
+            virtual_transient_damping_nm_s_per_rad: 4.0,
+            virtual_transient_corner_radps: 8.0,
+        }
+    }
+}
+
+impl FeelCalibration {
+    /// Checks every field; the error names the first bad one under `section`.
+    pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
+        let f = Fields::new(section);
+        f.breakpoints("speed_breakpoints_mps", &self.speed_breakpoints_mps)?;
+        for style in Style::ALL {
+            map_of(self, style).validate(f.sub(style.name()))?;
+        }
+        f.positive("blend_time_s", self.blend_time_s)?;
+        f.positive("virtual_inertia_kg_m2", self.virtual_inertia_kg_m2)?;
+        f.positive("virtual_damping_ratio", self.virtual_damping_ratio)?;
+        f.positive(
+            "virtual_max_frequency_radps",
+            self.virtual_max_frequency_radps,
+        )?;
+        f.non_negative(
+            "virtual_transient_damping_nm_s_per_rad",
+            self.virtual_transient_damping_nm_s_per_rad,
+        )?;
+        f.positive(
+            "virtual_transient_corner_radps",
+            self.virtual_transient_corner_radps,
+        )
+    }
+}
 
 /// The map's parameters at one speed.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -9,9 +9,88 @@
 //! `K_i accel` (eq. 6), the acceleration being a filtered derivative of the measured rate.
 //! All coefficients are tables over speed x |angle|.
 
-use crate::calibration::HysteresisCalibration;
+use crate::error::CalibrationError;
 use crate::filters::FilteredDerivative;
+use crate::schedule::{ANGLE_POINTS, SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
 use crate::table::interp2;
+use crate::table::smoothstep;
+use crate::validate::Fields;
+
+/// Simulated hysteresis (paper eqs. 4-6), tables over speed (rows) x |steering-wheel angle| (cols).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct HysteresisCalibration {
+    /// Row breakpoints, m/s.
+    pub speed_breakpoints_mps: [f64; SCHEDULE_POINTS],
+    /// Column breakpoints, |steering-wheel angle| in rad.
+    pub angle_breakpoints_rad: [f64; ANGLE_POINTS],
+    /// Friction envelope T_f0, Nm.
+    pub friction_nm: [[f64; ANGLE_POINTS]; SCHEDULE_POINTS],
+    /// Friction relaxation angle beta, rad of steering-wheel angle.
+    pub friction_relaxation_rad: [[f64; ANGLE_POINTS]; SCHEDULE_POINTS],
+    /// Damping coefficient K_d, Nm s/rad.
+    pub damping_nm_s_per_rad: [[f64; ANGLE_POINTS]; SCHEDULE_POINTS],
+    /// Inertia coefficient K_i, kg m^2 (Nm per rad/s^2).
+    pub inertia_kg_m2: [[f64; ANGLE_POINTS]; SCHEDULE_POINTS],
+    /// Time constant of the filter that differentiates the wheel rate into acceleration, s.
+    pub acceleration_filter_s: f64,
+}
+
+impl Default for HysteresisCalibration {
+    /// Friction 0.8 Nm at standstill falling to 0.5 Nm at speed (about the Coulomb friction of a
+    /// column EPS, so the feel keeps a familiar on-center hysteresis width), +20 % at large angles;
+    /// relaxation over ~3 deg of wheel; light damping and inertia.
+    fn default() -> Self {
+        let mut friction = [[0.0; ANGLE_POINTS]; SCHEDULE_POINTS];
+        let mut beta = [[0.0; ANGLE_POINTS]; SCHEDULE_POINTS];
+        let mut damping = [[0.0; ANGLE_POINTS]; SCHEDULE_POINTS];
+        let mut inertia = [[0.0; ANGLE_POINTS]; SCHEDULE_POINTS];
+        for (i, v) in SCHEDULE_SPEEDS_MPS.iter().enumerate() {
+            let at_speed = smoothstep(0.0, 40.0 / 3.6, *v);
+            for j in 0..ANGLE_POINTS {
+                let big_angle = [1.0, 1.0, 1.1, 1.2][j];
+                friction[i][j] = (0.8 - 0.3 * at_speed) * big_angle;
+                beta[i][j] = 0.05;
+                damping[i][j] = 0.08 - 0.03 * at_speed;
+                inertia[i][j] = 0.005;
+            }
+        }
+        Self {
+            speed_breakpoints_mps: SCHEDULE_SPEEDS_MPS,
+            angle_breakpoints_rad: [0.0, 0.5, 1.5, 6.0],
+            friction_nm: friction,
+            friction_relaxation_rad: beta,
+            damping_nm_s_per_rad: damping,
+            inertia_kg_m2: inertia,
+            // Short: the same acceleration also cancels the wheel's own inertia in the hand-torque
+            // estimate, which must stay accurate up to the 9.5 Hz steering-wheel mode.
+            acceleration_filter_s: 0.002,
+        }
+    }
+}
+
+impl HysteresisCalibration {
+    /// Checks every field; the error names the first bad one under `section`.
+    pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
+        let f = Fields::new(section);
+        f.breakpoints("speed_breakpoints_mps", &self.speed_breakpoints_mps)?;
+        f.breakpoints("angle_breakpoints_rad", &self.angle_breakpoints_rad)?;
+        for r in &self.friction_nm {
+            f.all_non_negative("friction_nm", r)?;
+        }
+        for r in &self.friction_relaxation_rad {
+            f.all_positive("friction_relaxation_rad", r)?;
+        }
+        for r in &self.damping_nm_s_per_rad {
+            f.all_non_negative("damping_nm_s_per_rad", r)?;
+        }
+        for r in &self.inertia_kg_m2 {
+            f.all_non_negative("inertia_kg_m2", r)?;
+        }
+        f.positive("acceleration_filter_s", self.acceleration_filter_s)
+    }
+}
 
 /// Hysteresis state.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

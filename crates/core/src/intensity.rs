@@ -14,7 +14,50 @@
 //! two are blended with a smoothstep, so intensity is continuous in speed and angle. The unit stays
 //! m/s^2 everywhere, and a feel map over speed therefore covers parking as well as the motorway.
 
-use crate::calibration::{smoothstep, IntensityCalibration, VehicleCalibration};
+use crate::error::CalibrationError;
+use crate::table::smoothstep;
+use crate::validate::Fields;
+use crate::vehicle::VehicleCalibration;
+
+/// How *steering motion intensity* is formed (see [`crate::intensity`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct IntensityCalibration {
+    /// Reference speed of the kinematic (angle-based) equivalent, m/s. Below it the equivalent is
+    /// the lateral acceleration the current angle would give at this speed.
+    pub kinematic_speed_mps: f64,
+    /// Below this speed intensity is purely the kinematic equivalent, m/s.
+    pub blend_start_mps: f64,
+    /// Above this speed intensity is purely the measured lateral acceleration, m/s.
+    pub blend_end_mps: f64,
+}
+
+impl Default for IntensityCalibration {
+    /// 18 km/h reference, blended over 3..6 m/s: at walking pace a_y is tiny and noisy, above
+    /// 6 m/s (22 km/h) the measured a_y is the honest signal.
+    fn default() -> Self {
+        Self {
+            kinematic_speed_mps: 5.0,
+            blend_start_mps: 3.0,
+            blend_end_mps: 6.0,
+        }
+    }
+}
+
+impl IntensityCalibration {
+    /// Checks every field; the error names the first bad one under `section`.
+    pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
+        let f = Fields::new(section);
+        f.positive("kinematic_speed_mps", self.kinematic_speed_mps)?;
+        f.non_negative("blend_start_mps", self.blend_start_mps)?;
+        f.positive("blend_end_mps", self.blend_end_mps)?;
+        if self.blend_end_mps <= self.blend_start_mps {
+            return Err(f.out_of_range("blend_end_mps"));
+        }
+        Ok(())
+    }
+}
 
 /// Weight of the measured lateral acceleration at `speed_mps` (0 = purely kinematic).
 pub fn measured_weight(cal: &IntensityCalibration, speed_mps: f64) -> f64 {

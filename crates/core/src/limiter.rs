@@ -2,7 +2,59 @@
 //! returns the new one, clamped to the authority envelope, the magnitude limit and the rate limit,
 //! plus which way it clipped. Nothing after it can change the torque.
 
-use crate::position_loop::LimitDirection;
+use crate::error::CalibrationError;
+use crate::validate::Fields;
+
+/// Which way the output limiter clipped last step (for anti-windup).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LimitDirection {
+    /// Not clipped.
+    #[default]
+    None,
+    /// Clipped from above (more positive torque was wanted).
+    Upper,
+    /// Clipped from below.
+    Lower,
+}
+
+/// Assist torque limits (the last stage, a pure limiter).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct TorqueLimits {
+    /// Largest |assist torque| at the column, Nm.
+    pub max_assist_nm: f64,
+    /// Largest |d assist / dt|, Nm/s.
+    pub max_rate_nm_per_s: f64,
+    /// Rate at which the output ramps to zero on a fault and the authority ramps back after, Nm/s.
+    pub fault_ramp_nm_per_s: f64,
+}
+
+impl Default for TorqueLimits {
+    /// The plant's own saturation (4.5 Nm x 18:1) and 10 Nm per ms, well above what the shaped
+    /// reference needs, so the loop does not slew-limit into a limit cycle.
+    fn default() -> Self {
+        Self {
+            max_assist_nm: 81.0,
+            max_rate_nm_per_s: 10_000.0,
+            fault_ramp_nm_per_s: 50.0,
+        }
+    }
+}
+
+impl TorqueLimits {
+    /// Checks every field; the error names the first bad one under `section`.
+    pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
+        let f = Fields::new(section);
+        f.positive("max_assist_nm", self.max_assist_nm)?;
+        f.positive("max_rate_nm_per_s", self.max_rate_nm_per_s)?;
+        f.positive("fault_ramp_nm_per_s", self.fault_ramp_nm_per_s)?;
+        if self.fault_ramp_nm_per_s > self.max_rate_nm_per_s {
+            return Err(f.out_of_range("fault_ramp_nm_per_s"));
+        }
+        Ok(())
+    }
+}
 
 /// Limits applied in one step.
 #[derive(Debug, Clone, Copy, PartialEq)]

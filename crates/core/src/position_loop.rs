@@ -22,20 +22,134 @@
 //! stiffness. The driver already supplies the measured torsion-bar torque, so
 //! `assist = total - (T_tb + tau_c dT_tb/dt)`, the lead `tau_c` making up for the motor lag.
 
-use crate::calibration::PositionLoopCalibration;
+use crate::error::CalibrationError;
 use crate::filters::FilteredDerivative;
+pub use crate::limiter::LimitDirection;
+use crate::schedule::{CHASSIS_POINTS, CHASSIS_SPEEDS_MPS, SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
 use crate::table::interp1;
+use crate::validate::Fields;
+use crate::vehicle::VehicleParameters;
 
-/// Which way the output limiter clipped last step (for anti-windup).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum LimitDirection {
-    /// Not clipped.
-    #[default]
-    None,
-    /// Clipped from above (more positive torque was wanted).
-    Upper,
-    /// Clipped from below.
-    Lower,
+/// Steering-position loop (paper §3.3, Fig. 7, Table 2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct PositionLoopCalibration {
+    /// Speed breakpoints of the gain schedule, m/s.
+    pub speed_breakpoints_mps: [f64; SCHEDULE_POINTS],
+    /// Proportional gain (normalized plant), dimensionless.
+    pub kp: [f64; SCHEDULE_POINTS],
+    /// Derivative gain, s.
+    pub kd_s: [f64; SCHEDULE_POINTS],
+    /// Integral gain, 1/s.
+    pub ki_per_s: [f64; SCHEDULE_POINTS],
+    /// Derivative filter time constant, s.
+    pub derivative_filter_s: f64,
+    /// Limit of the integral term, rad.
+    pub integrator_limit_rad: f64,
+    /// Lead of the torsion-bar torque cancellation `T_tb + tau_c dT_tb/dt`, s. It makes up for the
+    /// motor lag and the sample hold, which otherwise leave a residual coupling that destabilizes
+    /// the hands-off steering-wheel mode (see [`crate::tuning`]).
+    pub torque_cancellation_lead_s: f64,
+    /// Speed breakpoints of the inverse steering map, m/s.
+    pub hold_speed_breakpoints_mps: [f64; CHASSIS_POINTS],
+    /// Inverse steady-state steering map: column torque per angle to hold, Nm/rad.
+    pub hold_stiffness_nm_per_rad: [f64; CHASSIS_POINTS],
+    /// Level at which the hold torque saturates (tire twist or aligning peak), Nm.
+    pub hold_torque_max_nm: [f64; CHASSIS_POINTS],
+    /// Floor of the stiffness that scales the feedback, Nm/rad, so the loop keeps authority where
+    /// the road gives almost no stiffness (low speed).
+    pub stiffness_floor_nm_per_rad: f64,
+    /// Largest rate of the position reference outside return-to-center, rad/s.
+    pub reference_rate_limit_radps: f64,
+    /// Largest acceleration of the position reference, rad/s^2. With the rate limit it shapes the
+    /// reference into what the column can follow without saturating the assist (the derivative
+    /// term acts on the error, so a reference kink would otherwise ask for a torque spike).
+    pub reference_accel_limit_radps2: f64,
+}
+
+/// Table 2 of the paper: P over 0..140 km/h.
+pub const TABLE2_KP: [f64; SCHEDULE_POINTS] = [9.10, 8.52, 8.21, 6.37, 4.23, 2.78, 2.02, 1.69];
+/// Table 2 of the paper: D over 0..140 km/h, s.
+pub const TABLE2_KD_S: [f64; SCHEDULE_POINTS] = [0.12, 0.23, 0.56, 0.68, 0.87, 0.86, 0.84, 0.73];
+
+/// Default P schedule: Table 2, except at standstill (see [`DEFAULT_KD_S`]).
+pub const DEFAULT_KP: [f64; SCHEDULE_POINTS] = [1.44, 8.52, 8.21, 6.37, 4.23, 2.78, 2.02, 1.69];
+/// Default D schedule, s: Table 2, except at standstill. On the plant contract's steering, Table 2's
+/// standstill point (P 9.10, D 0.12) has a phase margin of only about 30 deg, because the tire twist
+/// makes the column a lightly damped 2.5 Hz resonator; the default there is the
+/// [`crate::tuning::design_gains`] point for 160 rad/s (the bandwidth Table 2 has at 100-140 km/h).
+pub const DEFAULT_KD_S: [f64; SCHEDULE_POINTS] = [0.65, 0.23, 0.56, 0.68, 0.87, 0.86, 0.84, 0.73];
+
+impl PositionLoopCalibration {
+    /// Table 2's schedule (with the standstill point of [`DEFAULT_KP`]) and the inverse steering
+    /// map computed from the vehicle: standstill hold from tire twist and jacking, saturating at the
+    /// twist limit; rolling, the steady aligning and jacking stiffness, saturating at the aligning
+    /// peak.
+    pub fn for_vehicle(p: &VehicleParameters) -> Self {
+        let mut hold = [0.0; CHASSIS_POINTS];
+        let mut hold_max = [0.0; CHASSIS_POINTS];
+        for (k, v) in CHASSIS_SPEEDS_MPS.iter().enumerate() {
+            if *v <= 0.0 {
+                hold[k] = p.standstill_column_stiffness_nm_per_rad();
+                hold_max[k] = p.twist_saturation_column_nm();
+            } else {
+                hold[k] = p.rolling_column_stiffness_nm_per_rad(*v);
+                hold_max[k] = p.aligning_peak_column_nm();
+            }
+        }
+        Self {
+            speed_breakpoints_mps: SCHEDULE_SPEEDS_MPS,
+            kp: DEFAULT_KP,
+            kd_s: DEFAULT_KD_S,
+            // The paper's I is 0; a small Ki removes drift from plant-model mismatch.
+            ki_per_s: [1.0; SCHEDULE_POINTS],
+            derivative_filter_s: 0.0015,
+            integrator_limit_rad: 0.2,
+            torque_cancellation_lead_s: 0.0025,
+            hold_speed_breakpoints_mps: CHASSIS_SPEEDS_MPS,
+            hold_stiffness_nm_per_rad: hold,
+            hold_torque_max_nm: hold_max,
+            stiffness_floor_nm_per_rad: 10.0,
+            reference_rate_limit_radps: 10.0,
+            reference_accel_limit_radps2: 200.0,
+        }
+    }
+
+    /// Checks every field; the error names the first bad one under `section`.
+    pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
+        let f = Fields::new(section);
+        f.breakpoints("speed_breakpoints_mps", &self.speed_breakpoints_mps)?;
+        f.all_non_negative("kp", &self.kp)?;
+        f.all_non_negative("kd_s", &self.kd_s)?;
+        f.all_non_negative("ki_per_s", &self.ki_per_s)?;
+        f.positive("derivative_filter_s", self.derivative_filter_s)?;
+        f.non_negative("integrator_limit_rad", self.integrator_limit_rad)?;
+        f.in_range(
+            "torque_cancellation_lead_s",
+            self.torque_cancellation_lead_s,
+            0.0,
+            0.1,
+        )?;
+        f.breakpoints(
+            "hold_speed_breakpoints_mps",
+            &self.hold_speed_breakpoints_mps,
+        )?;
+        f.all_non_negative("hold_stiffness_nm_per_rad", &self.hold_stiffness_nm_per_rad)?;
+        f.all_positive("hold_torque_max_nm", &self.hold_torque_max_nm)?;
+        f.positive(
+            "stiffness_floor_nm_per_rad",
+            self.stiffness_floor_nm_per_rad,
+        )?;
+        f.positive(
+            "reference_rate_limit_radps",
+            self.reference_rate_limit_radps,
+        )?;
+        f.positive(
+            "reference_accel_limit_radps2",
+            self.reference_accel_limit_radps2,
+        )
+    }
 }
 
 /// What a tracker gets each step.

@@ -13,8 +13,85 @@
 //! is never farther from center than the wheel, so a driver who returns the wheel lightly but faster
 //! than the trajectory (a light map near zero torque) is never pulled back.
 
-use crate::calibration::ReturnToCenterCalibration;
+use crate::error::CalibrationError;
+use crate::schedule::{SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
 use crate::table::interp1;
+use crate::validate::Fields;
+
+/// Return-to-center (paper §3.1, Fig. 4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct ReturnToCenterCalibration {
+    /// Speed breakpoints, m/s.
+    pub speed_breakpoints_mps: [f64; SCHEDULE_POINTS],
+    /// Return velocity per angle off center, 1/s.
+    pub return_gain_per_s: [f64; SCHEDULE_POINTS],
+    /// Largest return velocity, rad/s.
+    pub max_return_rate_radps: [f64; SCHEDULE_POINTS],
+    /// Smallest return velocity while off center, rad/s (so the last degrees do not crawl).
+    pub min_return_rate_radps: [f64; SCHEDULE_POINTS],
+    /// |torsion-bar torque| below which the wheel counts as released or held, Nm.
+    pub release_torque_nm: f64,
+    /// How long the release condition must hold before the function engages, s (a torque that
+    /// only passes through zero while the driver steers does not engage it).
+    pub release_delay_s: f64,
+    /// |steering-wheel rate| below which a released wheel counts as held still, rad/s; then the
+    /// function engages without the delay.
+    pub hold_rate_radps: f64,
+    /// |torsion-bar torque| above which the driver counts as steering, Nm.
+    pub steer_torque_nm: f64,
+    /// Torque toward center above which the driver counts as returning actively, Nm.
+    pub active_return_torque_nm: f64,
+    /// Time constant of the torque filter used for the decision, s.
+    pub torque_filter_s: f64,
+    /// Ramp time of the activation from 0 to 1, s.
+    pub engage_time_s: f64,
+    /// Ramp time of the activation from 1 to 0, s.
+    pub disengage_time_s: f64,
+}
+
+impl Default for ReturnToCenterCalibration {
+    /// No return at standstill (a parked car's wheel stays where it is left); brisk above.
+    fn default() -> Self {
+        Self {
+            speed_breakpoints_mps: SCHEDULE_SPEEDS_MPS,
+            return_gain_per_s: [0.0, 1.5, 1.8, 2.0, 2.0, 2.0, 2.0, 2.0],
+            max_return_rate_radps: [0.0, 1.2, 1.5, 1.5, 1.5, 1.5, 1.5, 1.5],
+            min_return_rate_radps: [0.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1],
+            release_torque_nm: 0.4,
+            release_delay_s: 0.2,
+            hold_rate_radps: 0.15,
+            steer_torque_nm: 0.8,
+            active_return_torque_nm: 0.4,
+            torque_filter_s: 0.02,
+            engage_time_s: 0.3,
+            disengage_time_s: 0.3,
+        }
+    }
+}
+
+impl ReturnToCenterCalibration {
+    /// Checks every field; the error names the first bad one under `section`.
+    pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
+        let f = Fields::new(section);
+        f.breakpoints("speed_breakpoints_mps", &self.speed_breakpoints_mps)?;
+        f.all_non_negative("return_gain_per_s", &self.return_gain_per_s)?;
+        f.all_non_negative("max_return_rate_radps", &self.max_return_rate_radps)?;
+        f.all_non_negative("min_return_rate_radps", &self.min_return_rate_radps)?;
+        f.positive("release_torque_nm", self.release_torque_nm)?;
+        f.non_negative("release_delay_s", self.release_delay_s)?;
+        f.non_negative("hold_rate_radps", self.hold_rate_radps)?;
+        f.positive("steer_torque_nm", self.steer_torque_nm)?;
+        if self.steer_torque_nm < self.release_torque_nm {
+            return Err(f.out_of_range("steer_torque_nm"));
+        }
+        f.positive("active_return_torque_nm", self.active_return_torque_nm)?;
+        f.positive("torque_filter_s", self.torque_filter_s)?;
+        f.positive("engage_time_s", self.engage_time_s)?;
+        f.positive("disengage_time_s", self.disengage_time_s)
+    }
+}
 
 /// Return-to-center state.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

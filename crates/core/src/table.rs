@@ -69,6 +69,15 @@ pub fn strictly_increasing(breakpoints: &[f64]) -> bool {
     breakpoints.iter().all(|b| b.is_finite()) && breakpoints.windows(2).all(|w| w[1] > w[0])
 }
 
+/// Smoothstep 0..1 between `a` and `b`.
+pub fn smoothstep(a: f64, b: f64, x: f64) -> f64 {
+    if b <= a {
+        return if x >= b { 1.0 } else { 0.0 };
+    }
+    let t = ((x - a) / (b - a)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

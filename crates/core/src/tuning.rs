@@ -20,8 +20,9 @@
 //! so the closed loop is first order with bandwidth `w_b`. At 100-140 km/h the paper's Table 2 is
 //! close to this with `w_b` about 160 rad/s.
 
-use crate::calibration::{smoothstep, Calibration};
+use crate::calibration::Calibration;
 use crate::position_loop::{feedback_stiffness, scheduled_gains, PidGains};
+use crate::table::smoothstep;
 use crate::vehicle::VehicleParameters;
 
 /// A complex number (just what frequency responses need).

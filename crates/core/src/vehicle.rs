@@ -4,6 +4,9 @@
 //! system. `step` never reads them. The `paper` preset matches the plant contract
 //! (`docs/plant-contract.md`, vehicle `paper`).
 
+use crate::error::CalibrationError;
+use crate::validate::Fields;
+
 /// Physical parameters of the vehicle and the column EPS (SI units, values at the column unless
 /// a name says otherwise).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -147,6 +150,64 @@ impl VehicleParameters {
             * self.front_axle_load_n()
             * (0.5 * self.pneumatic_trail_m + self.mechanical_trail_m)
             / self.steering_ratio
+    }
+}
+
+/// Vehicle constants the controller itself needs on line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct VehicleCalibration {
+    /// Wheelbase, m.
+    pub wheelbase_m: f64,
+    /// Overall steering ratio (steering-wheel / road-wheel angle).
+    pub steering_ratio: f64,
+    /// Understeer gradient, rad of road-wheel angle per m/s^2.
+    pub understeer_gradient_rad_per_mps2: f64,
+    /// Torsion-bar stiffness, Nm/rad (to estimate the column angle from wheel angle and torque).
+    pub torsion_bar_stiffness_nm_per_rad: f64,
+    /// Steering-wheel inertia, kg m^2, for the hand-torque estimate.
+    pub steering_wheel_inertia_kg_m2: f64,
+    /// Steering-wheel viscous damping, Nm s/rad, for the hand-torque estimate.
+    pub steering_wheel_damping_nm_s_per_rad: f64,
+}
+
+impl VehicleCalibration {
+    /// The constants of the vehicle `p`.
+    pub fn for_vehicle(p: &VehicleParameters) -> Self {
+        Self {
+            wheelbase_m: p.wheelbase_m(),
+            steering_ratio: p.steering_ratio,
+            understeer_gradient_rad_per_mps2: p.understeer_gradient_rad_per_mps2(),
+            torsion_bar_stiffness_nm_per_rad: p.torsion_bar_stiffness_nm_per_rad,
+            steering_wheel_inertia_kg_m2: p.steering_wheel_inertia_kg_m2,
+            steering_wheel_damping_nm_s_per_rad: p.steering_wheel_damping_nm_s_per_rad,
+        }
+    }
+
+    /// Checks every field; the error names the first bad one under `section`.
+    pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
+        let f = Fields::new(section);
+        f.positive("wheelbase_m", self.wheelbase_m)?;
+        f.positive("steering_ratio", self.steering_ratio)?;
+        f.in_range(
+            "understeer_gradient_rad_per_mps2",
+            self.understeer_gradient_rad_per_mps2,
+            -0.05,
+            0.05,
+        )?;
+        f.positive(
+            "torsion_bar_stiffness_nm_per_rad",
+            self.torsion_bar_stiffness_nm_per_rad,
+        )?;
+        f.non_negative(
+            "steering_wheel_inertia_kg_m2",
+            self.steering_wheel_inertia_kg_m2,
+        )?;
+        f.non_negative(
+            "steering_wheel_damping_nm_s_per_rad",
+            self.steering_wheel_damping_nm_s_per_rad,
+        )
     }
 }
 

@@ -9,9 +9,106 @@
 //! feedthrough. The integrator also freezes while return-to-center owns the reference or the
 //! downstream position loop is limited.
 
-use crate::calibration::{smoothstep, VehicleLoopCalibration};
+use crate::error::CalibrationError;
 use crate::filters::{lowpass_coefficient, FilteredDerivative};
+use crate::intensity::{steady_state_intensity_per_angle, IntensityCalibration};
+use crate::schedule::{CHASSIS_POINTS, CHASSIS_SPEEDS_MPS};
 use crate::table::interp1;
+use crate::table::smoothstep;
+use crate::validate::Fields;
+use crate::vehicle::VehicleCalibration;
+
+/// Vehicle-motion loop (paper §3.2, Fig. 6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct VehicleLoopCalibration {
+    /// Proportional gain, dimensionless (intensity per intensity).
+    pub kp: f64,
+    /// Integral gain, 1/s.
+    pub ki_per_s: f64,
+    /// Derivative gain, s.
+    pub kd_s: f64,
+    /// Derivative filter time constant, s.
+    pub derivative_filter_s: f64,
+    /// Limit of the integral term, m/s^2.
+    pub integrator_limit_mps2: f64,
+    /// Limit of the whole PID correction, m/s^2.
+    pub correction_limit_mps2: f64,
+    /// Grip ratio (actual / linear-predicted intensity) below which the tire counts as saturated.
+    pub grip_ratio_saturated: f64,
+    /// Grip ratio above which the tire counts as fully gripping.
+    pub grip_ratio_gripping: f64,
+    /// Predicted intensity below which the grip check is not trusted, m/s^2; it is fully trusted
+    /// from twice this level.
+    pub grip_check_min_mps2: f64,
+    /// Lag of the linear-range prediction the grip check compares with, s (about the chassis'
+    /// lateral-acceleration response time).
+    pub grip_prediction_lag_s: f64,
+    /// Time constant of the grip factor's low-pass, s.
+    pub grip_filter_s: f64,
+    /// Time constant with which a frozen integrator leaks to zero, s.
+    pub integrator_leak_s: f64,
+    /// Speed breakpoints of the inverse chassis map, m/s.
+    pub chassis_speed_breakpoints_mps: [f64; CHASSIS_POINTS],
+    /// Inverse steady-state chassis map: steering-wheel angle per intensity, rad per m/s^2.
+    pub angle_per_intensity_rad_per_mps2: [f64; CHASSIS_POINTS],
+}
+
+impl VehicleLoopCalibration {
+    /// The loop's defaults, with the inverse chassis map computed from the vehicle constants and
+    /// the intensity definition.
+    pub fn for_vehicle(vehicle: &VehicleCalibration, intensity: &IntensityCalibration) -> Self {
+        let mut angle_per_intensity = [0.0; CHASSIS_POINTS];
+        for (k, v) in CHASSIS_SPEEDS_MPS.iter().enumerate() {
+            angle_per_intensity[k] = 1.0 / steady_state_intensity_per_angle(vehicle, intensity, *v);
+        }
+        Self {
+            kp: 1.5,
+            ki_per_s: 1.5,
+            kd_s: 0.0,
+            derivative_filter_s: 0.02,
+            integrator_limit_mps2: 2.0,
+            correction_limit_mps2: 3.0,
+            grip_ratio_saturated: 0.7,
+            grip_ratio_gripping: 0.9,
+            grip_check_min_mps2: 1.0,
+            grip_prediction_lag_s: 0.15,
+            grip_filter_s: 0.1,
+            integrator_leak_s: 0.5,
+            chassis_speed_breakpoints_mps: CHASSIS_SPEEDS_MPS,
+            angle_per_intensity_rad_per_mps2: angle_per_intensity,
+        }
+    }
+
+    /// Checks every field; the error names the first bad one under `section`.
+    pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
+        let f = Fields::new(section);
+        f.non_negative("kp", self.kp)?;
+        f.non_negative("ki_per_s", self.ki_per_s)?;
+        f.non_negative("kd_s", self.kd_s)?;
+        f.positive("derivative_filter_s", self.derivative_filter_s)?;
+        f.non_negative("integrator_limit_mps2", self.integrator_limit_mps2)?;
+        f.non_negative("correction_limit_mps2", self.correction_limit_mps2)?;
+        f.in_range("grip_ratio_saturated", self.grip_ratio_saturated, 0.0, 1.0)?;
+        f.in_range("grip_ratio_gripping", self.grip_ratio_gripping, 0.0, 1.0)?;
+        if self.grip_ratio_gripping <= self.grip_ratio_saturated {
+            return Err(f.out_of_range("grip_ratio_gripping"));
+        }
+        f.positive("grip_check_min_mps2", self.grip_check_min_mps2)?;
+        f.non_negative("grip_prediction_lag_s", self.grip_prediction_lag_s)?;
+        f.non_negative("grip_filter_s", self.grip_filter_s)?;
+        f.positive("integrator_leak_s", self.integrator_leak_s)?;
+        f.breakpoints(
+            "chassis_speed_breakpoints_mps",
+            &self.chassis_speed_breakpoints_mps,
+        )?;
+        f.all_positive(
+            "angle_per_intensity_rad_per_mps2",
+            &self.angle_per_intensity_rad_per_mps2,
+        )
+    }
+}
 
 /// Grip factor below which the integrator no longer integrates.
 const GRIP_TO_INTEGRATE: f64 = 0.99;

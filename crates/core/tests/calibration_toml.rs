@@ -1,37 +1,80 @@
-//! The calibration round-trips through TOML (with the `serde` feature), and a bad field read from
-//! TOML is named by `validate`.
+//! The calibration round-trips through TOML (with the `serde` feature); a bad value read from TOML is
+//! named by `validate`; an unknown or missing key or section is refused by name.
 #![cfg(feature = "serde")]
 
-use steerfeel_core::{Calibration, CalibrationError};
+use steerfeel_core::Calibration;
+
+fn default_toml() -> String {
+    match toml::to_string(&Calibration::default()) {
+        Ok(t) => t,
+        Err(e) => panic!("{e}"),
+    }
+}
+
+fn parse_error(text: &str) -> String {
+    match toml::from_str::<Calibration>(text) {
+        Ok(_) => panic!("accepted:\n{text}"),
+        Err(e) => e.to_string(),
+    }
+}
 
 #[test]
 fn default_round_trips_through_toml() {
-    let c = Calibration::default();
-    let text = match toml::to_string(&c) {
-        Ok(t) => t,
-        Err(e) => panic!("{e}"),
-    };
+    let text = default_toml();
     assert!(text.contains("[feel.normal]"));
     let back: Calibration = match toml::from_str(&text) {
         Ok(b) => b,
         Err(e) => panic!("{e}"),
     };
-    assert_eq!(back, c);
+    assert_eq!(back, Calibration::default());
 }
 
 #[test]
 fn bad_value_from_toml_is_named() {
-    let mut text = match toml::to_string(&Calibration::default()) {
-        Ok(t) => t,
-        Err(e) => panic!("{e}"),
-    };
-    text = text.replace("max_assist_nm = 81.0", "max_assist_nm = -5.0");
+    let text = default_toml().replace("max_assist_nm = 81.0", "max_assist_nm = -5.0");
     let c: Calibration = match toml::from_str(&text) {
         Ok(c) => c,
         Err(e) => panic!("{e}"),
     };
+    let err = c.validate().expect_err("negative assist limit");
     assert_eq!(
-        c.validate(),
-        Err(CalibrationError::OutOfRange("limits.max_assist_nm"))
+        err.to_string(),
+        "calibration field `limits.max_assist_nm` is out of range"
     );
+}
+
+#[test]
+fn unknown_keys_and_sections_are_refused_by_name() {
+    let typo_key = default_toml().replace("max_assist_nm =", "max_asist_nm =");
+    assert!(parse_error(&typo_key).contains("max_asist_nm"));
+    let typo_section = default_toml().replace("[feel.normal]", "[feel.norml]");
+    assert!(parse_error(&typo_section).contains("norml"));
+    let extra = format!("foo = 1\n{}", default_toml());
+    assert!(parse_error(&extra).contains("foo"));
+}
+
+#[test]
+fn missing_sections_and_keys_are_refused_by_name() {
+    // A file that is not a calibration at all.
+    assert!(parse_error("foo = 1\n").contains("foo"));
+    assert!(parse_error("").contains("missing field"));
+    let no_limits: String = {
+        let text = default_toml();
+        let start = text.find("[limits]").expect("limits section");
+        let end = text[start..]
+            .find("\n[")
+            .map_or(text.len(), |e| start + e + 1);
+        format!("{}{}", &text[..start], &text[end..])
+    };
+    assert!(
+        parse_error(&no_limits).contains("limits"),
+        "{}",
+        parse_error(&no_limits)
+    );
+    let no_key: String = default_toml()
+        .lines()
+        .filter(|l| !l.starts_with("fault_ramp_nm_per_s"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert!(parse_error(&no_key).contains("fault_ramp_nm_per_s"));
 }

@@ -181,7 +181,7 @@ fn run(
 }
 
 fn config() -> ControllerConfig {
-    match Calibration::default().compile(0.001) {
+    match steerfeel_core::ControllerConfig::new(&Calibration::default(), 0.001) {
         Ok(c) => c,
         Err(e) => panic!("{e}"),
     }

@@ -82,7 +82,7 @@ impl PersonalizedController {
     /// A controller on `calibration`, starting fully on `style`'s map.
     pub fn new(calibration: &Calibration, style: Style) -> Result<Self, CalibrationError> {
         calibration.validate()?;
-        let config = calibration.compile(CONTROL_PERIOD_S)?;
+        let config = ControllerConfig::new(calibration, CONTROL_PERIOD_S)?;
         let state = ControllerState::with_style(&config, style);
         Ok(Self {
             config,
