@@ -257,7 +257,12 @@ fn step_core<T: PositionTracker>(
     let (k_hold, t_hold_max) = hold_parameters(&cal.position_loop, v);
     let k_fb = k_hold.max(cal.position_loop.stiffness_floor_nm_per_rad);
     let hold_at = |angle: f64| t_hold_max * libm::tanh(k_hold * angle / t_hold_max);
-    let tr = tracker.track(&TrackerInput {
+    let hold = hold_at(state.reference_rad);
+    // The driver supplies T_tb of the column torque; cancel it with a lead for the motor lag.
+    let torque_rate = (t_tb - state.last_torque_nm) / dt;
+    state.last_torque_nm = t_tb;
+    let cancellation = t_tb + cal.position_loop.torque_cancellation_lead_s * torque_rate;
+    let tracker_input = TrackerInput {
         reference_rad: state.reference_rad,
         reference_rate_radps: reference_rate,
         measured_rad: measured,
@@ -265,13 +270,15 @@ fn step_core<T: PositionTracker>(
         dt_s: dt,
         limited: state.last_limited,
         feedback_stiffness_nm_per_rad: k_fb,
-    });
-    let hold = hold_at(state.reference_rad);
+        hold_torque_nm: hold,
+        cancellation_torque_nm: cancellation,
+        steering_wheel_angle_rad: theta,
+        steering_wheel_rate_radps: input.steering_wheel_rate_radps,
+        torsion_bar_torque_nm: t_tb,
+        last_assist_nm: state.last_assist_nm,
+    };
+    let tr = tracker.track(&tracker_input);
     let feedback = k_fb * (tr.nominal_position_rad - state.reference_rad);
-    // The driver supplies T_tb of the column torque; cancel it with a lead for the motor lag.
-    let torque_rate = (t_tb - state.last_torque_nm) / dt;
-    state.last_torque_nm = t_tb;
-    let cancellation = t_tb + cal.position_loop.torque_cancellation_lead_s * torque_rate;
     let command = hold + feedback - cancellation;
     if !command.is_finite() {
         let fault = InputFault {

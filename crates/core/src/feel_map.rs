@@ -13,9 +13,9 @@
 
 use crate::error::CalibrationError;
 use crate::schedule::{SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
+use crate::single_track::GRAVITY_MPS2;
 use crate::table::interp1;
 use crate::validate::Fields;
-use crate::vehicle::GRAVITY_MPS2;
 use crate::Style;
 
 /// One style's feel map: intended torque to target intensity, over [`FeelCalibration`]'s speeds.
@@ -287,7 +287,7 @@ impl StyleBlend {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::vehicle::GRAVITY_MPS2;
+    use crate::single_track::GRAVITY_MPS2;
     use crate::Calibration;
 
     #[test]

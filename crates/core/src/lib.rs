@@ -28,6 +28,7 @@ pub mod position_loop;
 pub mod recognizer;
 pub mod return_to_center;
 pub mod schedule;
+pub mod single_track;
 pub mod style;
 pub mod table;
 pub mod tuning;
@@ -41,5 +42,6 @@ pub use controller::{step, step_with_tracker, ControllerState, Status, StepInput
 pub use error::{CalibrationError, FieldPath};
 pub use fault::{FaultKind, InputFault, InputField};
 pub use position_loop::{PositionTracker, TrackerInput, TrackerOutput};
+pub use single_track::{SingleTrack, GRAVITY_MPS2};
 pub use style::Style;
 pub use vehicle::VehicleParameters;

@@ -169,6 +169,37 @@ pub struct TrackerInput {
     pub limited: LimitDirection,
     /// Stiffness that maps the tracker's correction to torque, Nm/rad (k_fb).
     pub feedback_stiffness_nm_per_rad: f64,
+    /// Steady hold torque of the reference, `T_hold(reference)` (the inverse steering map), Nm.
+    pub hold_torque_nm: f64,
+    /// What the driver already supplies, `T_tb + tau_c dT_tb/dt`, Nm.
+    pub cancellation_torque_nm: f64,
+    /// Measured steering-wheel angle, rad.
+    pub steering_wheel_angle_rad: f64,
+    /// Measured steering-wheel rate, rad/s.
+    pub steering_wheel_rate_radps: f64,
+    /// Measured torsion-bar torque, Nm.
+    pub torsion_bar_torque_nm: f64,
+    /// The assist torque the limiter put out last step, Nm.
+    pub last_assist_nm: f64,
+}
+
+impl TrackerInput {
+    /// The assist command a nominal position stands for:
+    /// `T_hold(reference) + k_fb (nominal - reference) - (T_tb + tau_c dT_tb/dt)`, Nm.
+    pub fn assist_command_nm(&self, nominal_position_rad: f64) -> f64 {
+        self.hold_torque_nm
+            + self.feedback_stiffness_nm_per_rad * (nominal_position_rad - self.reference_rad)
+            - self.cancellation_torque_nm
+    }
+
+    /// The nominal position that stands for the assist command `assist_nm`, the inverse of
+    /// [`TrackerInput::assist_command_nm`], rad: how a tracker that computes torque (the MPC)
+    /// reports through this seam.
+    pub fn nominal_position_for(&self, assist_nm: f64) -> f64 {
+        self.reference_rad
+            + (assist_nm + self.cancellation_torque_nm - self.hold_torque_nm)
+                / self.feedback_stiffness_nm_per_rad
+    }
 }
 
 /// What a tracker returns: a nominal position and, for logging, its parts.
@@ -187,7 +218,9 @@ pub struct TrackerOutput {
 }
 
 /// The replaceable position-tracking law. Implementations must return a finite output for finite
-/// input; the controller treats a non-finite output as a fault.
+/// input; the controller treats a non-finite output as a fault. Whatever the tracker, its nominal
+/// position becomes the assist command through [`TrackerInput::assist_command_nm`], and the
+/// controller's authority ramp, limiter and fault handling act on that command.
 pub trait PositionTracker {
     /// One period: the nominal position for the inverse steering map.
     fn track(&mut self, input: &TrackerInput) -> TrackerOutput;
@@ -325,6 +358,12 @@ mod tests {
             dt_s: 0.001,
             limited: LimitDirection::None,
             feedback_stiffness_nm_per_rad: 30.0,
+            hold_torque_nm: 1.0,
+            cancellation_torque_nm: 0.5,
+            steering_wheel_angle_rad: measured,
+            steering_wheel_rate_radps: 0.0,
+            torsion_bar_torque_nm: 0.5,
+            last_assist_nm: 0.0,
         }
     }
 
@@ -345,6 +384,14 @@ mod tests {
         assert!((o.p_rad - 2.78 * 0.1).abs() < 1e-12);
         assert_eq!(o.ff_rad, 0.2);
         assert!((o.nominal_position_rad - (o.ff_rad + o.p_rad + o.i_rad + o.d_rad)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn torque_and_nominal_position_convert_both_ways() {
+        let i = input(0.2, 0.1);
+        let u = i.assist_command_nm(0.25);
+        assert!((u - (1.0 + 30.0 * 0.05 - 0.5)).abs() < 1e-12);
+        assert!((i.nominal_position_for(u) - 0.25).abs() < 1e-12);
     }
 
     #[test]

@@ -22,6 +22,7 @@
 
 use crate::calibration::Calibration;
 use crate::position_loop::{feedback_stiffness, scheduled_gains, PidGains};
+use crate::single_track::SingleTrack;
 use crate::table::smoothstep;
 use crate::vehicle::VehicleParameters;
 

@@ -5,19 +5,21 @@
 //! (`docs/plant-contract.md`, vehicle `paper`).
 
 use crate::error::CalibrationError;
+use crate::single_track::SingleTrack;
 use crate::validate::Fields;
 
 /// Physical parameters of the vehicle and the column EPS (SI units, values at the column unless
 /// a name says otherwise).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct VehicleParameters {
     /// Vehicle mass, kg.
     pub mass_kg: f64,
     /// Centre of gravity to front axle, m.
-    pub cg_to_front_m: f64,
+    pub cg_to_front_axle_m: f64,
     /// Centre of gravity to rear axle, m.
-    pub cg_to_rear_m: f64,
+    pub cg_to_rear_axle_m: f64,
     /// Front axle cornering stiffness (both tires), N/rad.
     pub front_cornering_stiffness_n_per_rad: f64,
     /// Rear axle cornering stiffness (both tires), N/rad.
@@ -54,16 +56,13 @@ pub struct VehicleParameters {
     pub motor_lag_s: f64,
 }
 
-/// Standard gravity, m/s^2.
-pub const GRAVITY_MPS2: f64 = 9.81;
-
 impl VehicleParameters {
     /// The plant contract's `paper` vehicle (docs/plant-contract.md): 1800 kg, L = 2.7 m, i_s = 16.
     pub const fn paper() -> Self {
         Self {
             mass_kg: 1800.0,
-            cg_to_front_m: 1.02,
-            cg_to_rear_m: 1.68,
+            cg_to_front_axle_m: 1.02,
+            cg_to_rear_axle_m: 1.68,
             front_cornering_stiffness_n_per_rad: 68_000.0,
             rear_cornering_stiffness_n_per_rad: 64_000.0,
             steering_ratio: 16.0,
@@ -85,28 +84,62 @@ impl VehicleParameters {
         }
     }
 
-    /// Wheelbase, m.
-    pub fn wheelbase_m(&self) -> f64 {
-        self.cg_to_front_m + self.cg_to_rear_m
-    }
-
-    /// Understeer gradient K = m/L (lr/Cf - lf/Cr), rad per m/s^2 of lateral acceleration.
-    pub fn understeer_gradient_rad_per_mps2(&self) -> f64 {
-        self.mass_kg / self.wheelbase_m()
-            * (self.cg_to_rear_m / self.front_cornering_stiffness_n_per_rad
-                - self.cg_to_front_m / self.rear_cornering_stiffness_n_per_rad)
-    }
-
-    /// Static front axle load, N.
-    pub fn front_axle_load_n(&self) -> f64 {
-        self.mass_kg * GRAVITY_MPS2 * self.cg_to_rear_m / self.wheelbase_m()
-    }
-
-    /// Steady-state lateral acceleration per road-wheel angle at `speed_mps`, linear range:
-    /// a_y = v^2 / (L + K v^2) * delta.
-    pub fn lateral_accel_per_road_wheel_angle(&self, speed_mps: f64) -> f64 {
-        let v2 = speed_mps * speed_mps;
-        v2 / (self.wheelbase_m() + self.understeer_gradient_rad_per_mps2() * v2)
+    /// Checks every parameter; the error names the first bad one under `section`.
+    pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
+        let f = Fields::new(section);
+        for (field, value) in [
+            ("mass_kg", self.mass_kg),
+            ("cg_to_front_axle_m", self.cg_to_front_axle_m),
+            ("cg_to_rear_axle_m", self.cg_to_rear_axle_m),
+            (
+                "front_cornering_stiffness_n_per_rad",
+                self.front_cornering_stiffness_n_per_rad,
+            ),
+            (
+                "rear_cornering_stiffness_n_per_rad",
+                self.rear_cornering_stiffness_n_per_rad,
+            ),
+            ("steering_ratio", self.steering_ratio),
+            ("tire_twist_radius_m", self.tire_twist_radius_m),
+            ("tire_twist_relaxation_m", self.tire_twist_relaxation_m),
+            ("design_mu", self.design_mu),
+            (
+                "steering_wheel_inertia_kg_m2",
+                self.steering_wheel_inertia_kg_m2,
+            ),
+            (
+                "torsion_bar_stiffness_nm_per_rad",
+                self.torsion_bar_stiffness_nm_per_rad,
+            ),
+            ("column_inertia_kg_m2", self.column_inertia_kg_m2),
+        ] {
+            f.positive(field, value)?;
+        }
+        for (field, value) in [
+            ("pneumatic_trail_m", self.pneumatic_trail_m),
+            ("mechanical_trail_m", self.mechanical_trail_m),
+            ("jacking_lever_m_per_rad", self.jacking_lever_m_per_rad),
+            (
+                "tire_twist_stiffness_nm_per_rad",
+                self.tire_twist_stiffness_nm_per_rad,
+            ),
+            (
+                "steering_wheel_damping_nm_s_per_rad",
+                self.steering_wheel_damping_nm_s_per_rad,
+            ),
+            (
+                "torsion_bar_damping_nm_s_per_rad",
+                self.torsion_bar_damping_nm_s_per_rad,
+            ),
+            (
+                "column_damping_nm_s_per_rad",
+                self.column_damping_nm_s_per_rad,
+            ),
+            ("motor_lag_s", self.motor_lag_s),
+        ] {
+            f.non_negative(field, value)?;
+        }
+        Ok(())
     }
 
     /// Steady stiffness of the road torque at the column while rolling (aligning + jacking,
@@ -114,8 +147,8 @@ impl VehicleParameters {
     pub fn rolling_column_stiffness_nm_per_rad(&self, speed_mps: f64) -> f64 {
         let is2 = self.steering_ratio * self.steering_ratio;
         // Front lateral force per road-wheel angle in steady cornering: Fy_f = m lr/L a_y.
-        let fy_per_delta = self.mass_kg * self.cg_to_rear_m / self.wheelbase_m()
-            * self.lateral_accel_per_road_wheel_angle(speed_mps);
+        let fy_per_delta = self.mass_kg * self.cg_to_rear_axle_m / self.wheelbase_m()
+            * self.lateral_accel_gain_mps2_per_rad(speed_mps);
         let aligning = fy_per_delta * (self.pneumatic_trail_m + self.mechanical_trail_m);
         let jacking = self.front_axle_load_n() * self.jacking_lever_m_per_rad;
         (aligning + jacking) / is2
@@ -133,20 +166,29 @@ impl VehicleParameters {
                 / (self.steering_ratio * self.steering_ratio)
     }
 
-    /// Saturation of the standstill twist torque of both wheels, at the column, Nm.
+    /// Saturation of the standstill twist torque of both wheels, at the column, on `design_mu`, Nm.
     pub fn twist_saturation_column_nm(&self) -> f64 {
-        let per_wheel = self.design_mu
-            * 0.5
-            * self.front_axle_load_n()
-            * self.tire_twist_radius_m
-            * (2.0 / 3.0);
+        self.twist_saturation_column_nm_on(self.design_mu)
+    }
+
+    /// Saturation of the standstill twist torque of both wheels, at the column, on `mu`, Nm: each
+    /// tire saturates at mu (Fz_f / 2) r (2/3), the torque of a uniformly loaded disc of radius r.
+    pub fn twist_saturation_column_nm_on(&self, mu: f64) -> f64 {
+        let per_wheel =
+            mu * 0.5 * self.front_axle_load_n() * self.tire_twist_radius_m * (2.0 / 3.0);
         2.0 * per_wheel / self.steering_ratio
     }
 
     /// Rough peak of the aligning torque at the column while rolling on `design_mu`, Nm: force near
     /// 3/4 of mu Fz at the slip angle where the pneumatic trail has fallen to half.
     pub fn aligning_peak_column_nm(&self) -> f64 {
-        0.75 * self.design_mu
+        self.aligning_peak_column_nm_on(self.design_mu)
+    }
+
+    /// Rough peak of the aligning torque at the column while rolling on `mu`, Nm (see
+    /// [`VehicleParameters::aligning_peak_column_nm`]).
+    pub fn aligning_peak_column_nm_on(&self, mu: f64) -> f64 {
+        0.75 * mu
             * self.front_axle_load_n()
             * (0.5 * self.pneumatic_trail_m + self.mechanical_trail_m)
             / self.steering_ratio
@@ -208,6 +250,24 @@ impl VehicleCalibration {
             "steering_wheel_damping_nm_s_per_rad",
             self.steering_wheel_damping_nm_s_per_rad,
         )
+    }
+}
+
+impl SingleTrack for VehicleParameters {
+    fn mass_kg(&self) -> f64 {
+        self.mass_kg
+    }
+    fn cg_to_front_axle_m(&self) -> f64 {
+        self.cg_to_front_axle_m
+    }
+    fn cg_to_rear_axle_m(&self) -> f64 {
+        self.cg_to_rear_axle_m
+    }
+    fn front_cornering_stiffness_n_per_rad(&self) -> f64 {
+        self.front_cornering_stiffness_n_per_rad
+    }
+    fn rear_cornering_stiffness_n_per_rad(&self) -> f64 {
+        self.rear_cornering_stiffness_n_per_rad
     }
 }
 

@@ -21,6 +21,9 @@ pub enum MpcError {
         /// What the field must satisfy.
         reason: &'static str,
     },
+    /// A vehicle parameter of the [`SteeringModel`](crate::SteeringModel) is out of range.
+    #[error("invalid steering model: {0}")]
+    InvalidVehicle(#[from] steerfeel_core::CalibrationError),
     /// The condensed QP could not be built for some speed bin (a singular Hessian or a
     /// non-finite prediction matrix, from extreme parameters).
     #[error("cannot build the MPC's QP at {speed_mps} m/s: {reason}")]

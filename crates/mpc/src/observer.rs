@@ -45,8 +45,8 @@ impl ObserverGain {
         transition.fixed_view_mut::<4, 2>(0, 4).copy_from(&d.e);
         let mut input = Vector6::<f64>::zeros();
         input.fixed_view_mut::<4, 1>(0, 0).copy_from(&d.b);
-        let k_tb = model.torsion_bar_stiffness_nm_per_rad;
-        let c_tb = model.torsion_bar_damping_nm_s_per_rad;
+        let k_tb = model.vehicle.torsion_bar_stiffness_nm_per_rad;
+        let c_tb = model.vehicle.torsion_bar_damping_nm_s_per_rad;
         #[rustfmt::skip]
         let measurement = Matrix3x6::new(
             1.0,  0.0,  0.0,   0.0,   0.0, 0.0,
@@ -102,9 +102,9 @@ impl ObserverGain {
         Vector6::new(
             angle,
             rate,
-            angle - torque / model.torsion_bar_stiffness_nm_per_rad,
+            angle - torque / model.vehicle.torsion_bar_stiffness_nm_per_rad,
             rate,
-            torque + model.steering_wheel_damping_nm_s_per_rad * rate,
+            torque + model.vehicle.steering_wheel_damping_nm_s_per_rad * rate,
             0.0,
         )
     }

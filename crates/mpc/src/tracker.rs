@@ -4,20 +4,50 @@
 //! Each step: check the inputs, pick the speed bin's condensed QP, estimate the unmeasured column
 //! state and the driver's hand torque from the torsion-bar torque, form the linear term, solve
 //! (clarabel, or the precomputed unconstrained optimum when it is feasible and the policy allows),
-//! and pass the first move, or the fallback, through the limiter.
+//! and return the first move, or else the fallback as it came. The tracker keeps only what its QP's
+//! constraints need; the output limiter is the controller's (`steerfeel-core`), which acts on every
+//! tracker's command alike (see [`crate::MpcPositionTracker`]).
 
 use std::time::Instant;
 
 use clarabel::solver::SolverStatus;
 use nalgebra::{DVector, Vector3, Vector6};
+use steerfeel_core::SingleTrack;
 
 use crate::condensed::{CondensedQp, Z_LEN, Z_PREVIOUS, Z_STEADY, Z_TARGET, Z_TARGET_RATE};
 use crate::config::{MpcConfig, Prediction, QpPolicy};
 use crate::error::MpcError;
-use crate::limiter::AssistLimits;
 use crate::model::SteeringModel;
 use crate::observer::ObserverGain;
 use crate::qp::QpSolver;
+
+/// The QP's constraints on the first move, in physical units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MoveConstraints {
+    /// Largest magnitude (Nm).
+    pub max_torque_nm: f64,
+    /// Largest change from the previous applied command in one control period (Nm).
+    pub max_step_nm: f64,
+}
+
+impl MoveConstraints {
+    /// The point of the constraint set nearest to `move_nm`: the rate window around `previous_nm`,
+    /// then the magnitude limit (which wins when the previous command was itself outside it).
+    pub fn clip(&self, move_nm: f64, previous_nm: f64) -> f64 {
+        move_nm
+            .clamp(
+                previous_nm - self.max_step_nm,
+                previous_nm + self.max_step_nm,
+            )
+            .clamp(-self.max_torque_nm, self.max_torque_nm)
+    }
+
+    /// Whether `move_nm` meets both constraints after `previous_nm` (with a rounding allowance).
+    pub fn admits(&self, move_nm: f64, previous_nm: f64) -> bool {
+        move_nm.abs() <= self.max_torque_nm + 1e-9
+            && (move_nm - previous_nm).abs() <= self.max_step_nm + 1e-9
+    }
+}
 
 /// What the tracker sees each step (all at the column, SI units, ISO 8855 signs).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -38,7 +68,7 @@ pub struct MpcInput {
     pub speed_mps: f64,
     /// Assist torque command applied in the previous control period (Nm).
     pub previous_assist_torque_nm: f64,
-    /// What the PID position loop commands this step; returned (limited) when the MPC falls back.
+    /// What the PID position loop commands this step; returned as it is when the MPC falls back.
     pub fallback_assist_torque_nm: f64,
 }
 
@@ -73,7 +103,7 @@ pub enum MpcStatus {
     /// instead of solving the QP ([`QpPolicy::ClipUnconstrained`] only): the MPC's move, not the
     /// QP's optimum.
     ClippedUnconstrained,
-    /// The fallback (PID) torque was returned, limited.
+    /// The fallback (PID) torque was returned.
     Fallback(FallbackReason),
 }
 
@@ -87,7 +117,8 @@ impl MpcStatus {
 /// One step's result and its intermediate terms, for logging.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MpcOutput {
-    /// Assist torque command at the column (Nm), within the torque and rate limits.
+    /// Assist torque command at the column (Nm): the MPC's move, within the QP's torque and rate
+    /// constraints, or the fallback torque as it was given.
     pub assist_torque_nm: f64,
     /// Where the command came from.
     pub status: MpcStatus,
@@ -95,7 +126,7 @@ pub struct MpcOutput {
     pub iterations: u32,
     /// Wall-clock time of the step, estimator and solve included (s).
     pub solve_time_s: f64,
-    /// The MPC's first move before the limiter (Nm); NaN when it fell back before solving.
+    /// The MPC's first move before clipping (Nm); NaN when it fell back before solving.
     pub unlimited_move_nm: f64,
     /// Speed the prediction model is linearized at (m/s).
     pub model_speed_mps: f64,
@@ -131,7 +162,7 @@ impl StepTerms {
 pub struct MpcTracker {
     config: MpcConfig,
     model: SteeringModel,
-    limits: AssistLimits,
+    constraints: MoveConstraints,
     bins: Vec<CondensedQp>,
     observers: Vec<ObserverGain>,
     bin: usize,
@@ -150,6 +181,17 @@ impl MpcTracker {
     pub fn new(config: MpcConfig, model: SteeringModel) -> Result<Self, MpcError> {
         config.validate()?;
         model.validate()?;
+        let top_speed_mps = (config.speed_bin_count() - 1) as f64 * config.speed_bin_width_mps;
+        if model
+            .vehicle
+            .critical_speed_mps()
+            .is_some_and(|critical| critical <= top_speed_mps)
+        {
+            return Err(MpcError::InvalidModel {
+                field: "vehicle",
+                reason: "oversteers with a critical speed inside the speed bins: no steady state to linearize about",
+            });
+        }
         let bins = (0..config.speed_bin_count())
             .map(|i| CondensedQp::build(&model, &config, i as f64 * config.speed_bin_width_mps))
             .collect::<Result<Vec<_>, _>>()?;
@@ -160,7 +202,7 @@ impl MpcTracker {
         let qp = QpSolver::new(&config, &bins[0].hessian_upper)?;
         let n = config.horizon_steps;
         Ok(Self {
-            limits: AssistLimits {
+            constraints: MoveConstraints {
                 max_torque_nm: config.assist_limit_nm,
                 max_step_nm: config.assist_rate_limit_nm_per_s * config.control_period_s,
             },
@@ -188,9 +230,9 @@ impl MpcTracker {
         &self.model
     }
 
-    /// The torque and rate limits every output respects.
-    pub fn limits(&self) -> AssistLimits {
-        self.limits
+    /// The QP's constraints on the first move, which every move of the MPC's own meets.
+    pub fn constraints(&self) -> MoveConstraints {
+        self.constraints
     }
 
     /// The condensed QP the tracker would use at `speed_mps` (ignoring hysteresis).
@@ -312,7 +354,7 @@ impl MpcTracker {
                 return self.finish(input, status, 0, started, first, terms);
             }
             if policy == QpPolicy::ClipUnconstrained {
-                // The limiter in `finish` clips the first move into the limits.
+                // `finish` clips the first move into the QP's constraints.
                 let status = MpcStatus::ClippedUnconstrained;
                 return self.finish(input, status, 0, started, first, terms);
             }
@@ -390,7 +432,8 @@ impl MpcTracker {
         true
     }
 
-    /// The output: the MPC's move when solved, else the fallback; limited either way.
+    /// The output: the MPC's move (clipped into the constraints when unconstrained-and-clipped),
+    /// else the fallback as it came.
     fn finish(
         &self,
         input: &MpcInput,
@@ -400,13 +443,15 @@ impl MpcTracker {
         first_move_nm: f64,
         terms: StepTerms,
     ) -> MpcOutput {
-        let command = if status.is_solved() {
-            first_move_nm
-        } else {
-            input.fallback_assist_torque_nm
+        let assist_torque_nm = match status {
+            MpcStatus::ClippedUnconstrained => self
+                .constraints
+                .clip(first_move_nm, input.previous_assist_torque_nm),
+            MpcStatus::Solved | MpcStatus::SolvedUnconstrained => first_move_nm,
+            MpcStatus::Fallback(_) => input.fallback_assist_torque_nm,
         };
         MpcOutput {
-            assist_torque_nm: self.limits.apply(command, input.previous_assist_torque_nm),
+            assist_torque_nm,
             status,
             iterations,
             solve_time_s: started.elapsed().as_secs_f64(),

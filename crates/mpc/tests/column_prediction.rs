@@ -32,7 +32,7 @@ fn column_step(target_rad: f64, hand: impl Fn(&Plant) -> f64) -> Vec<f64> {
             fallback_assist_torque_nm: f64::NAN,
         });
         assert!(out.status.is_solved(), "{:?}", out.status);
-        let limits = mpc.limits();
+        let limits = mpc.constraints();
         assert!(out.assist_torque_nm.abs() <= limits.max_torque_nm);
         assert!((out.assist_torque_nm - previous).abs() <= limits.max_step_nm + 1e-12);
         let h = hand(&plant);

@@ -1,9 +1,10 @@
 //! Faults: an injected solver failure, a NaN input, an infeasible problem and a blown time budget
-//! each return the (limited) fallback with the reason set, and the loop carries on.
+//! each return the fallback as it came, with the reason set, and the loop carries on. Limiting the
+//! fallback is the controller's job (steerfeel-core's limiter, which the test harness applies).
 
 mod common;
 
-use common::{run, Plant};
+use common::{applied_torque, run, Plant};
 use steerfeel_mpc::{
     FallbackReason, MpcConfig, MpcInput, MpcStatus, MpcTracker, QpPolicy, SteeringModel,
 };
@@ -42,9 +43,12 @@ fn injected_solver_failure_falls_back_for_exactly_those_steps_and_the_run_finish
                 assert!(out.assist_torque_nm.is_finite());
             } else {
                 assert!(out.status.is_solved(), "step {i}: {:?}", out.status);
+                assert!(
+                    mpc.constraints().admits(out.assist_torque_nm, previous),
+                    "step {i}: {out:?} after {previous}"
+                );
             }
-            assert!((out.assist_torque_nm - previous).abs() <= mpc.limits().max_step_nm + 1e-12);
-            previous = out.assist_torque_nm;
+            previous = applied_torque(&mpc, out.assist_torque_nm, previous);
         }
         let final_error = (log.last().unwrap().2 - 0.3).abs();
         assert!(
@@ -76,12 +80,17 @@ fn injected_failure_returns_the_fallback_value() {
         MpcStatus::Fallback(FallbackReason::IterationLimit)
     );
     assert_eq!(out.assist_torque_nm, 3.5);
-    // A fallback far outside the rate window is limited, not passed through.
+    // A fallback far outside the rate window comes back as it was given; the controller's limiter
+    // then moves the output by one rate step.
     let mut far = input();
     far.fallback_assist_torque_nm = 60.0;
     mpc.inject_solver_faults(1);
     let out = mpc.step(&far);
-    assert_eq!(out.assist_torque_nm, 3.0 + mpc.limits().max_step_nm);
+    assert_eq!(out.assist_torque_nm, 60.0);
+    assert_eq!(
+        applied_torque(&mpc, out.assist_torque_nm, 3.0),
+        3.0 + mpc.constraints().max_step_nm
+    );
     // The fault is spent: the next step solves.
     assert_eq!(mpc.step(&input()).status, MpcStatus::Solved);
 }
@@ -99,9 +108,14 @@ fn nan_input_falls_back_and_the_next_step_solves() {
     assert_eq!(out.assist_torque_nm, 3.5);
     bad.fallback_assist_torque_nm = f64::NAN;
     let out = mpc.step(&bad);
+    assert!(
+        out.assist_torque_nm.is_nan(),
+        "the fallback comes back as given"
+    );
     assert_eq!(
-        out.assist_torque_nm, 3.0,
-        "a NaN fallback holds the previous command"
+        applied_torque(&mpc, out.assist_torque_nm, 3.0),
+        3.0,
+        "the controller's limiter holds the previous command on a NaN"
     );
     let out = mpc.step(&input());
     assert_eq!(out.status, MpcStatus::Solved);
@@ -120,8 +134,10 @@ fn previous_command_outside_a_tighter_calibration_limit_is_infeasible_and_falls_
     start.fallback_assist_torque_nm = 38.0;
     let out = mpc.step(&start);
     assert_eq!(out.status, MpcStatus::Fallback(FallbackReason::Infeasible));
+    assert_eq!(out.assist_torque_nm, 38.0);
     assert_eq!(
-        out.assist_torque_nm, 20.0,
+        applied_torque(&mpc, out.assist_torque_nm, 40.0),
+        20.0,
         "the magnitude limit wins over the rate window"
     );
 }

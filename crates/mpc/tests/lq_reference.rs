@@ -106,7 +106,7 @@ fn lq_first_move(config: &MpcConfig, model: &SteeringModel, case: &Case) -> f64 
 #[test]
 fn unconstrained_moves_match_the_riccati_recursion() {
     let model = SteeringModel::default();
-    let k_tb = model.torsion_bar_stiffness_nm_per_rad;
+    let k_tb = model.vehicle.torsion_bar_stiffness_nm_per_rad;
     let cases = [
         // speed, wheel angle, wheel rate, torsion-bar torque, target, target rate, previous
         (20.0, 0.10, 0.0, 1.0, 0.11, 0.0, 2.0),
@@ -135,7 +135,7 @@ fn unconstrained_moves_match_the_riccati_recursion() {
                 fallback_assist_torque_nm: f64::NAN,
             });
             // First step: no twist-rate history, so the column state is the static twist.
-            let hand = torsion + model.steering_wheel_damping_nm_s_per_rad * rate;
+            let hand = torsion + model.vehicle.steering_wheel_damping_nm_s_per_rad * rate;
             let x0 = [angle, rate, angle - torsion / k_tb, rate];
             let steady = model.rack_stiffness_nm_per_rad(speed) * (target - hand / k_tb) - hand;
             let case = Case {
@@ -155,7 +155,7 @@ fn unconstrained_moves_match_the_riccati_recursion() {
             };
             assert_eq!(out.status, expected_status, "speed {speed}");
             assert!(
-                (reference - previous).abs() < 0.9 * mpc.limits().max_step_nm,
+                (reference - previous).abs() < 0.9 * mpc.constraints().max_step_nm,
                 "case must leave the rate limit inactive: {reference} from {previous}"
             );
             assert!(

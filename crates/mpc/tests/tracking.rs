@@ -15,7 +15,7 @@ fn tracker(policy: QpPolicy) -> MpcTracker {
 }
 
 fn assert_within_limits(log: &[(f64, f64, f64, steerfeel_mpc::MpcOutput)], mpc: &MpcTracker) {
-    let limits = mpc.limits();
+    let limits = mpc.constraints();
     let mut previous = 0.0;
     for (t, _, _, out) in log {
         assert!(out.assist_torque_nm.abs() <= limits.max_torque_nm, "t={t}");

@@ -87,6 +87,17 @@ impl Plant {
 
 /// One closed-loop run at 1 kHz. `target(t)` gives angle and rate, `hand(t)` the driver's torque,
 /// `fallback(plant, target)` the stand-in PID's command. Returns per-step (t, target, angle, output).
+/// What steerfeel-core's output limiter makes of the tracker's command `command_nm` after the
+/// applied `previous_nm`, with the tracker's own torque and rate limits.
+pub fn applied_torque(mpc: &MpcTracker, command_nm: f64, previous_nm: f64) -> f64 {
+    let c = mpc.constraints();
+    let limits = steerfeel_core::limiter::StepLimits {
+        max_abs_nm: c.max_torque_nm,
+        max_step_nm: c.max_step_nm,
+    };
+    steerfeel_core::limiter::limit(command_nm, previous_nm, &limits).0
+}
+
 pub fn run(
     mpc: &mut MpcTracker,
     plant: &mut Plant,
@@ -114,8 +125,10 @@ pub fn run(
             fallback_assist_torque_nm: fallback,
         });
         log.push((t, angle, plant.x[0], out));
-        plant.advance_1ms(out.assist_torque_nm, hand(t));
-        previous = out.assist_torque_nm;
+        // The controller's limiter acts on whatever the tracker returns, as in steerfeel-core.
+        let applied = applied_torque(mpc, out.assist_torque_nm, previous);
+        plant.advance_1ms(applied, hand(t));
+        previous = applied;
     }
     log
 }

@@ -8,8 +8,8 @@
 use crate::controller::{EcuOutput, EcuSensors, EpsController, FeelSignals};
 use crate::plant::PlantConfig;
 use steerfeel_core::{
-    step, Calibration, CalibrationError, ControllerConfig, ControllerState, Status, StepInput,
-    StepOutput, Style, VehicleParameters,
+    step, step_with_tracker, Calibration, CalibrationError, ControllerConfig, ControllerState,
+    PositionTracker, Status, StepInput, StepOutput, Style, VehicleParameters,
 };
 
 /// The controller period, s (1 kHz).
@@ -23,8 +23,8 @@ pub fn core_vehicle_parameters(plant: &PlantConfig) -> VehicleParameters {
     let e = &plant.eps;
     VehicleParameters {
         mass_kg: v.mass_kg,
-        cg_to_front_m: v.cg_to_front_axle_m,
-        cg_to_rear_m: v.cg_to_rear_axle_m,
+        cg_to_front_axle_m: v.cg_to_front_axle_m,
+        cg_to_rear_axle_m: v.cg_to_rear_axle_m,
         front_cornering_stiffness_n_per_rad: v.front_cornering_stiffness_n_per_rad,
         rear_cornering_stiffness_n_per_rad: v.rear_cornering_stiffness_n_per_rad,
         steering_ratio: v.steering_ratio,
@@ -81,7 +81,6 @@ pub struct PersonalizedController {
 impl PersonalizedController {
     /// A controller on `calibration`, starting fully on `style`'s map.
     pub fn new(calibration: &Calibration, style: Style) -> Result<Self, CalibrationError> {
-        calibration.validate()?;
         let config = ControllerConfig::new(calibration, CONTROL_PERIOD_S)?;
         let state = ControllerState::with_style(&config, style);
         Ok(Self {
@@ -121,13 +120,33 @@ impl PersonalizedController {
         self.last.as_ref()
     }
 
-    /// One core step without the ECU seam (for wrappers that post-process the output).
+    /// One core step with the built-in PID position tracker, without the ECU seam.
     pub fn core_step(&mut self, sensors: &EcuSensors) -> StepOutput {
         let out = step(
             &self.config,
             &mut self.state,
             &step_input(sensors, self.style),
         );
+        self.record(out)
+    }
+
+    /// One core step with `tracker` in place of the built-in PID (core's tracker seam): the core's
+    /// authority ramp, limiter and faults act on its command as on the PID's.
+    pub fn core_step_with<T: PositionTracker>(
+        &mut self,
+        sensors: &EcuSensors,
+        tracker: &mut T,
+    ) -> StepOutput {
+        let out = step_with_tracker(
+            &self.config,
+            &mut self.state,
+            &step_input(sensors, self.style),
+            tracker,
+        );
+        self.record(out)
+    }
+
+    fn record(&mut self, out: StepOutput) -> StepOutput {
         if matches!(out.status, Status::Fault(_) | Status::Recovering) {
             self.fault_steps += 1;
         }
