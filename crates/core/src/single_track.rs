@@ -8,8 +8,8 @@
 //! `K = m/L (l_r/C_f - l_f/C_r)`, hence the yaw-rate gain `r/delta = v/(L + K v^2)` and the
 //! lateral-acceleration gain `a_y/delta = v^2/(L + K v^2)`.
 
-/// Standard gravity, m/s^2 (the one constant every crate uses).
-pub const GRAVITY_MPS2: f64 = 9.81;
+/// Standard gravity g_n, m/s^2 (ISO 80000-3; the one constant every crate uses).
+pub const GRAVITY_MPS2: f64 = 9.806_65;
 
 /// A vehicle described by the five parameters of the linear single-track model. Implementors name
 /// the parameters; every derived figure is provided.

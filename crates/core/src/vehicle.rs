@@ -284,9 +284,10 @@ mod tests {
     #[test]
     fn paper_vehicle_matches_plant_contract_numbers() {
         let p = VehicleParameters::paper();
-        // docs/plant-contract.md: K ~ 0.00584 rad/(m/s^2), front axle load ~ 10 990 N, J_c ~ 0.160.
+        // docs/plant-contract.md: K ~ 0.00584 rad/(m/s^2), J_c ~ 0.160.
         assert!((p.understeer_gradient_rad_per_mps2() - 0.00584).abs() < 5e-5);
-        assert!((p.front_axle_load_n() - 10_990.0).abs() < 10.0);
+        // m g lr / L = 1800 x 9.80665 x 1.68 / 2.7.
+        assert!((p.front_axle_load_n() - 10_983.448).abs() < 1e-3);
         assert!((p.column_inertia_kg_m2 - 0.160).abs() < 2e-3);
         // Characteristic speed sqrt(L/K) ~ 77 km/h.
         let vch_kph = (p.wheelbase_m() / p.understeer_gradient_rad_per_mps2()).sqrt() * 3.6;

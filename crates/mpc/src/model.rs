@@ -239,9 +239,10 @@ mod tests {
     #[test]
     fn default_matches_the_plant_contract_numbers() {
         let m = SteeringModel::default();
-        // plant contract: K ~ 0.00584 rad/(m/s^2), front axle load ~ 10 990 N, J_c ~ 0.160.
+        // plant contract: K ~ 0.00584 rad/(m/s^2), front axle load 1800 kg x 9.80665 m/s^2 x
+        // 1.68 m / 2.7 m = 10 983.4 N, J_c ~ 0.160.
         assert!((m.vehicle.understeer_gradient_rad_per_mps2() - 0.00584).abs() < 1e-5);
-        assert!((m.vehicle.front_axle_load_n() - 10_990.0).abs() < 5.0);
+        assert!((m.vehicle.front_axle_load_n() - 10_983.448).abs() < 1e-3);
         assert!((m.vehicle.column_inertia_kg_m2 - 0.160).abs() < 1e-3);
         m.validate().unwrap();
     }
@@ -249,9 +250,9 @@ mod tests {
     #[test]
     fn rack_stiffness_has_the_twist_floor_at_standstill_and_grows_with_speed() {
         let m = SteeringModel::default();
-        // standstill: 2 x 5000 / 256 from the twist plus 10990 * 0.008 / 256 from jacking.
+        // standstill: 2 x 5000 / 256 from the twist plus 10 983.4 * 0.008 / 256 from jacking.
         let k0 = m.rack_stiffness_nm_per_rad(0.0);
-        assert!((k0 - (10_000.0 + 10_990.0 * 0.008) / 256.0).abs() < 0.05);
+        assert!((k0 - (10_000.0 + 10_983.448 * 0.008) / 256.0).abs() < 1e-6);
         // 20 m/s by hand: 1120 kg * 0.06 m * 400 / (2.7 + 0.00584 * 400) + 87.9, all over 256.
         let expected = (1120.0 * 0.06 * 400.0 / (2.7 + 0.00584 * 400.0) + 87.9) / 256.0;
         assert!((m.rack_stiffness_nm_per_rad(20.0) - expected).abs() < 0.05);

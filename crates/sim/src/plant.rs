@@ -10,6 +10,7 @@ use crate::eps::EpsParams;
 use crate::vehicle::body::{body_rates, longitudinal_accel_rate, BodyRates};
 use crate::vehicle::tire::{pneumatic_trail_m, sliding_slip_angle_rad};
 use crate::vehicle::{BodyState, RoadSurface, VehicleParams};
+use steerfeel_core::SingleTrack;
 
 /// Everything that defines a plant.
 #[derive(Debug, Clone, PartialEq)]

@@ -10,6 +10,7 @@ use crate::plant::{Plant, PlantConfig};
 use crate::scenario::Scenario;
 use crate::trace::Trace;
 use crate::vehicle::VehicleParams;
+use steerfeel_core::SingleTrack;
 
 /// Default logging rate of a run: 100 Hz keeps a 10-minute course at 60 000 rows.
 pub const DEFAULT_LOG_RATE_HZ: f64 = 100.0;

@@ -1,6 +1,7 @@
 //! The plant against physics: analytic bicycle-model steady states, the understeer gradient from a
 //! ramp steer, friction-limited lateral acceleration, parking effort, return and energy.
 
+use steerfeel_core::SingleTrack;
 use steerfeel_sim::controller::{BaselineController, EcuSensors, EpsController};
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::plant::{Plant, PlantConfig, PlantInput};

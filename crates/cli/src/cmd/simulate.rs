@@ -4,6 +4,7 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 use steerfeel_core::recognizer::RecognizerMode;
+use steerfeel_core::SingleTrack;
 use steerfeel_core::{Calibration, Style};
 use steerfeel_sim::controller::personalized::core_vehicle_parameters;
 use steerfeel_sim::controller::{

@@ -4,6 +4,7 @@
 use anyhow::Result;
 use clap::{Args, Subcommand};
 use serde::Serialize;
+use steerfeel_core::SingleTrack;
 use steerfeel_sim::vehicle::VehicleParams;
 
 /// Vehicle subcommands.

@@ -27,7 +27,7 @@ use serde::Serialize;
 use thiserror::Error;
 
 /// Standard gravity, for the `_g` quantities.
-pub const GRAVITY_MPS2: f64 = 9.80665;
+pub use steerfeel_core::GRAVITY_MPS2;
 
 /// The vehicle's outline for cone checks: a rectangle about the CG.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

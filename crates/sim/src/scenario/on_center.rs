@@ -22,7 +22,7 @@ pub const ON_CENTER_SPEED_MPS: f64 = 100.0 / 3.6;
 /// Standard frequency.
 pub const ON_CENTER_FREQUENCY_HZ: f64 = 0.2;
 /// Standard peak lateral acceleration, 0.2 g.
-pub const ON_CENTER_PEAK_LATERAL_ACCEL_MPS2: f64 = 0.2 * 9.80665;
+pub const ON_CENTER_PEAK_LATERAL_ACCEL_MPS2: f64 = 0.2 * steerfeel_core::GRAVITY_MPS2;
 /// Full periods after the fade-in.
 pub const ON_CENTER_CYCLES: usize = 4;
 /// Straight hold before the weave starts.

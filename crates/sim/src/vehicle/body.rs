@@ -8,6 +8,7 @@
 
 use super::params::{VehicleParams, GRAVITY_MPS2};
 use super::tire::fiala_force_from_tan_n;
+use steerfeel_core::SingleTrack;
 
 /// Below this speed the body is purely kinematic.
 pub const KINEMATIC_BLEND_START_MPS: f64 = 1.0;

@@ -1,10 +1,11 @@
-//! Vehicle parameters, presets, TOML loading and the derived linear handling figures.
+//! Vehicle parameters, presets and TOML loading. The derived linear handling figures come from
+//! `steerfeel-core`'s [`SingleTrack`], which this implements.
 
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-/// Standard gravity.
-pub const GRAVITY_MPS2: f64 = 9.806_65;
+use steerfeel_core::SingleTrack;
+pub use steerfeel_core::GRAVITY_MPS2;
 
 /// Parameters of the single-track vehicle. Every field is in SI units.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -242,55 +243,23 @@ impl VehicleParams {
         }
         Ok(())
     }
+}
 
-    /// Wheelbase L.
-    pub fn wheelbase_m(&self) -> f64 {
-        self.cg_to_front_axle_m + self.cg_to_rear_axle_m
+impl SingleTrack for VehicleParams {
+    fn mass_kg(&self) -> f64 {
+        self.mass_kg
     }
-
-    /// Static front axle load.
-    pub fn front_axle_load_n(&self) -> f64 {
-        self.mass_kg * GRAVITY_MPS2 * self.cg_to_rear_axle_m / self.wheelbase_m()
+    fn cg_to_front_axle_m(&self) -> f64 {
+        self.cg_to_front_axle_m
     }
-
-    /// Static rear axle load.
-    pub fn rear_axle_load_n(&self) -> f64 {
-        self.mass_kg * GRAVITY_MPS2 * self.cg_to_front_axle_m / self.wheelbase_m()
+    fn cg_to_rear_axle_m(&self) -> f64 {
+        self.cg_to_rear_axle_m
     }
-
-    /// Understeer gradient K = m/L (lr/Cf - lf/Cr), road-wheel angle per lateral acceleration.
-    pub fn understeer_gradient_rad_per_mps2(&self) -> f64 {
-        self.mass_kg / self.wheelbase_m()
-            * (self.cg_to_rear_axle_m / self.front_cornering_stiffness_n_per_rad
-                - self.cg_to_front_axle_m / self.rear_cornering_stiffness_n_per_rad)
+    fn front_cornering_stiffness_n_per_rad(&self) -> f64 {
+        self.front_cornering_stiffness_n_per_rad
     }
-
-    /// Understeer gradient in deg/g.
-    pub fn understeer_gradient_deg_per_g(&self) -> f64 {
-        self.understeer_gradient_rad_per_mps2().to_degrees() * GRAVITY_MPS2
-    }
-
-    /// Characteristic speed sqrt(L/K), where yaw-rate gain peaks (understeering cars only).
-    pub fn characteristic_speed_mps(&self) -> Option<f64> {
-        let k = self.understeer_gradient_rad_per_mps2();
-        (k > 0.0).then(|| (self.wheelbase_m() / k).sqrt())
-    }
-
-    /// Critical speed sqrt(-L/K), above which the car is unstable (oversteering cars only).
-    pub fn critical_speed_mps(&self) -> Option<f64> {
-        let k = self.understeer_gradient_rad_per_mps2();
-        (k < 0.0).then(|| (-self.wheelbase_m() / k).sqrt())
-    }
-
-    /// Steady-state yaw-rate gain r/delta (road-wheel angle) of the linear bicycle model.
-    pub fn yaw_rate_gain_per_s(&self, speed_mps: f64) -> f64 {
-        speed_mps
-            / (self.wheelbase_m() + self.understeer_gradient_rad_per_mps2() * speed_mps * speed_mps)
-    }
-
-    /// Steady-state lateral-acceleration gain a_y/delta (road-wheel angle), linear bicycle model.
-    pub fn lateral_accel_gain_mps2_per_rad(&self, speed_mps: f64) -> f64 {
-        speed_mps * self.yaw_rate_gain_per_s(speed_mps)
+    fn rear_cornering_stiffness_n_per_rad(&self) -> f64 {
+        self.rear_cornering_stiffness_n_per_rad
     }
 }
 
