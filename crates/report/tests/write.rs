@@ -206,7 +206,7 @@ fn a_write_failing_part_way_leaves_no_index_html() {
     );
     let leftovers: Vec<String> = listing(&dir)
         .into_iter()
-        .filter(|n| n.contains(".tmp-"))
+        .filter(|n| n.ends_with(".tmp"))
         .collect();
     assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
 }

@@ -6,7 +6,6 @@ pub mod compare;
 pub mod controller;
 pub mod driver;
 pub mod eps;
-pub mod io;
 pub mod metrics;
 pub mod plant;
 pub mod population;

@@ -4,7 +4,6 @@
 
 use crate::controller::BaselineController;
 use crate::driver::style_params::StyleParams;
-use crate::io::atomic_write;
 use crate::plant::PlantConfig;
 use crate::runner::{run_scenario, RunError, RunSpec};
 use crate::scenario::course::course_for_driver;
@@ -13,6 +12,7 @@ use crate::trace::{trace_to_csv, CsvColumns, Trace};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
+use steerfeel_io::{write_atomic, WriteError};
 
 /// Logging rate of population logs: 50 Hz keeps a 10-minute drive at 30 000 rows.
 pub const POPULATION_LOG_RATE_HZ: f64 = 50.0;
@@ -174,11 +174,14 @@ pub fn truth_csv(runs: &[DriverRun]) -> String {
 pub fn write_population(dir: &Path, runs: &[DriverRun]) -> Result<(), PopulationError> {
     let io = |path: PathBuf| move |source| PopulationError::Io { path, source };
     std::fs::create_dir_all(dir).map_err(io(dir.to_path_buf()))?;
+    let written = |e: WriteError| PopulationError::Io {
+        path: e.path,
+        source: e.source,
+    };
     for r in runs {
         let path = dir.join(&r.log);
-        atomic_write(&path, trace_to_csv(&r.trace, CsvColumns::Plant).as_bytes())
-            .map_err(io(path.clone()))?;
+        write_atomic(&path, trace_to_csv(&r.trace, CsvColumns::Plant).as_bytes())
+            .map_err(written)?;
     }
-    let truth = dir.join("truth.csv");
-    atomic_write(&truth, truth_csv(runs).as_bytes()).map_err(io(truth.clone()))
+    write_atomic(&dir.join("truth.csv"), truth_csv(runs).as_bytes()).map_err(written)
 }

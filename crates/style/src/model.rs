@@ -307,7 +307,8 @@ impl Model {
     /// Writes the JSON atomically (temporary file in the same directory, then rename), so a
     /// failed run leaves no half-written model.
     pub fn save(&self, path: &Path) -> Result<(), StyleError> {
-        write_atomically(path, self.to_json_string().as_bytes())
+        steerfeel_io::write_atomic(path, self.to_json_string().as_bytes())
+            .map_err(|e| StyleError::io(e.path, e.source))
     }
 
     /// The core recognizer's configuration in the given mode. Call on a validated model.
@@ -355,16 +356,4 @@ impl Model {
         let u = memberships_of(&y, &centers, self.fcm.fuzzifier_m);
         (crate::argmax_style(&u), u)
     }
-}
-
-/// Writes bytes to `path` through a temporary sibling file and a rename.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), StyleError> {
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp");
-    let tmp = std::path::PathBuf::from(tmp);
-    std::fs::write(&tmp, bytes).map_err(|e| StyleError::io(&tmp, e))?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        StyleError::io(path, e)
-    })
 }

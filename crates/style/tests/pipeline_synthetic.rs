@@ -125,7 +125,15 @@ fn model_json_round_trips_and_bad_artifacts_are_refused_by_name() {
     let path = dir.path().join("model.json");
     model.save(&path).expect("saves");
     assert_eq!(Model::load(&path).expect("loads"), model);
-    assert!(!dir.path().join("model.json.tmp").exists());
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(
+        names,
+        ["model.json"],
+        "no temporary file is left beside the model"
+    );
 
     let mut v: serde_json::Value = serde_json::from_str(&model.to_json_string()).unwrap();
     v["format_version"] = 99.into();

@@ -6,9 +6,9 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use std::path::PathBuf;
 use steerfeel_core::Style;
+use steerfeel_io::write_atomic;
 use steerfeel_sim::compare::{compare_one, ratios, CompareRow, Tracker, COMPARE_SCENARIOS};
 use steerfeel_sim::eps::EpsParams;
-use steerfeel_sim::io::atomic_write;
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
@@ -70,13 +70,11 @@ pub fn run(args: &CompareArgs) -> Result<()> {
     let ratio_rows = ratios(&rows);
     if let Some(path) = &args.out {
         let json = serde_json::to_string_pretty(&rows)?;
-        atomic_write(path, json.as_bytes())
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        write_atomic(path, json.as_bytes())?;
     }
     if let Some(path) = &args.ratios {
         let json = serde_json::to_string_pretty(&ratio_rows)?;
-        atomic_write(path, json.as_bytes())
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        write_atomic(path, json.as_bytes())?;
     }
     print_table(&rows);
     println!();

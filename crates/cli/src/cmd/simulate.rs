@@ -5,6 +5,7 @@ use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 use steerfeel_core::recognizer::RecognizerMode;
 use steerfeel_core::{Calibration, Style};
+use steerfeel_io::write_atomic;
 use steerfeel_sim::controller::personalized::core_vehicle_parameters;
 use steerfeel_sim::controller::{
     BaselineController, EpsController, PersonalizedController, PersonalizedMpcController,
@@ -12,7 +13,6 @@ use steerfeel_sim::controller::{
 };
 use steerfeel_sim::driver::style_params::StyleParams;
 use steerfeel_sim::eps::EpsParams;
-use steerfeel_sim::io::atomic_write;
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
 use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
@@ -249,14 +249,12 @@ fn finish(
 ) -> Result<()> {
     let csv = trace_to_csv(&result.trace, columns);
     let json = result.metrics.to_json_pretty();
-    atomic_write(&args.out, csv.as_bytes())
-        .with_context(|| format!("cannot write {}", args.out.display()))?;
+    write_atomic(&args.out, csv.as_bytes())?;
     if let Some(dir) = &args.plot {
         write_plots(dir, spec, &result.trace, args.controller, feel_style)?;
     }
     if let Some(path) = &args.metrics {
-        atomic_write(path, json.as_bytes())
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        write_atomic(path, json.as_bytes())?;
     }
     println!(
         "{} with {} on mu {}: {} rows -> {}",
@@ -301,12 +299,10 @@ fn write_plots(
         map.as_ref(),
     );
     let path = dir.join("feel.svg");
-    atomic_write(&path, feel.to_svg(size)?.as_bytes())
-        .with_context(|| format!("cannot write {}", path.display()))?;
+    write_atomic(&path, feel.to_svg(size)?.as_bytes())?;
     if let Some(chart) = tracking_chart(&format!("Intensity tracking: {name} ({label})"), trace) {
         let path = dir.join("tracking.svg");
-        atomic_write(&path, chart.to_svg(size)?.as_bytes())
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        write_atomic(&path, chart.to_svg(size)?.as_bytes())?;
     }
     Ok(())
 }

@@ -4,7 +4,7 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 use steerfeel_core::Style;
-use steerfeel_sim::io::atomic_write;
+use steerfeel_io::write_atomic;
 use steerfeel_style::{train_from_dir, ProjectionSource, TrainOptions, TrainReport};
 
 /// Shown at the end of `--help`.
@@ -92,8 +92,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     // Report first (if asked), then the model: a model on disk always has its report beside it.
     if let Some(path) = &args.report {
         let json = serde_json::to_string_pretty(&report).context("serializing the report")?;
-        atomic_write(path, json.as_bytes())
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        write_atomic(path, json.as_bytes())?;
     }
     model.save(&args.out)?;
     super::recognize::emit(&format!(

@@ -9,8 +9,9 @@
 //! which keeps a 60-figure report from spending most of its time waiting on the disk.
 
 use std::fs;
-use std::io::Write;
 use std::path::{Path, PathBuf};
+
+use steerfeel_io::Durability;
 
 use super::Report;
 use crate::error::ReportError;
@@ -50,46 +51,13 @@ pub fn ensure_writable(dir: &Path) -> Result<(), ReportError> {
     })
 }
 
-/// Whether [`write_atomic`] flushes the file to the disk before renaming it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Durability {
-    /// Rename only: safe against the process being killed, not against power loss.
-    Rename,
-    /// `fsync` then rename: also survives power loss.
-    Sync,
-}
-
-/// Writes `bytes` to `path` via a temporary file in the same directory and a rename.
+/// Writes `bytes` to `path` atomically (see [`steerfeel_io::write_atomic_with`]).
 fn write_atomic(path: &Path, bytes: &[u8], durability: Durability) -> Result<(), ReportError> {
-    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("file");
-    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-    let result = (|| {
-        let mut f = fs::File::create(&tmp).map_err(|source| ReportError::Io {
-            action: "create",
-            path: tmp.clone(),
-            source,
-        })?;
-        f.write_all(bytes)
-            .and_then(|()| match durability {
-                Durability::Sync => f.sync_all(),
-                Durability::Rename => Ok(()),
-            })
-            .map_err(|source| ReportError::Io {
-                action: "write",
-                path: tmp.clone(),
-                source,
-            })?;
-        fs::rename(&tmp, path).map_err(|source| ReportError::Io {
-            action: "rename into place",
-            path: path.to_path_buf(),
-            source,
-        })
-    })();
-    if result.is_err() {
-        // Best effort: the temporary file is hidden and named, so a leftover is harmless.
-        let _ = fs::remove_file(&tmp);
-    }
-    result
+    steerfeel_io::write_atomic_with(path, bytes, durability).map_err(|e| ReportError::Io {
+        action: e.action,
+        path: e.path,
+        source: e.source,
+    })
 }
 
 impl Report {
