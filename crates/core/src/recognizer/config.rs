@@ -1,8 +1,15 @@
 //! The recognizer's immutable configuration: segmentation thresholds, scaler, projection, network
-//! weights and the decision rule, all in fixed arrays.
+//! weights and the decision rule, all in fixed arrays. The dimensions of those arrays
+//! ([`N_COMPONENTS`], [`N_HIDDEN`], [`N_STYLES`]) live here with them; `network` evaluates them.
 
 use super::features::N_FEATURES;
-use super::network::{N_COMPONENTS, N_HIDDEN, N_STYLES};
+
+/// Principal components kept (network inputs).
+pub const N_COMPONENTS: usize = 3;
+/// Hidden neurons (paper: 10).
+pub const N_HIDDEN: usize = 10;
+/// Network outputs, one per `Style` in index order.
+pub const N_STYLES: usize = 3;
 
 /// How the recognizer decides.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

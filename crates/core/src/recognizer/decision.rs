@@ -1,8 +1,8 @@
 //! The decision rule over classified events: the paper's one-shot Flag, or continuous recognition
 //! with a confidence threshold and hysteresis.
 
+use super::config::N_STYLES;
 use super::config::{ContinuousConfig, RecognizerMode};
-use super::network::N_STYLES;
 use crate::Style;
 
 /// The decision so far.

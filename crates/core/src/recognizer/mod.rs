@@ -19,14 +19,14 @@ mod update;
 
 pub use config::{
     ContinuousConfig, NetworkWeights, RecognizerConfig, RecognizerConfigError, RecognizerMode,
-    SegmentationConfig,
+    SegmentationConfig, N_COMPONENTS, N_HIDDEN, N_STYLES,
 };
 pub use decision::DecisionState;
 pub use event::{EventAccumulator, EventStep};
 pub use features::{
     event_features, FeatureVector, FEATURE_NAMES, N_FEATURES, N_SIGNALS, SIGNAL_NAMES,
 };
-pub use network::{classify, N_COMPONENTS, N_HIDDEN, N_STYLES};
+pub use network::classify;
 pub use update::{
     update, CompletedEvent, RecognizerInput, RecognizerOutput, RecognizerState, RecognizerStatus,
 };

@@ -1,15 +1,8 @@
 //! Classification of one event's features: min-max scaling, projection to 3D, the 3-10-3 network
 //! (sigmoid hidden layer, softmax output).
 
-use super::config::RecognizerConfig;
+use super::config::{RecognizerConfig, N_COMPONENTS, N_HIDDEN, N_STYLES};
 use super::features::FeatureVector;
-
-/// Principal components kept (network inputs).
-pub const N_COMPONENTS: usize = 3;
-/// Hidden neurons (paper: 10).
-pub const N_HIDDEN: usize = 10;
-/// Network outputs, one per `Style` in index order.
-pub const N_STYLES: usize = 3;
 
 /// Style probabilities for one event's features. Runs once per event, not per sample.
 pub fn classify(config: &RecognizerConfig, features: &FeatureVector) -> [f64; N_STYLES] {

@@ -1,10 +1,11 @@
 //! The per-sample entry point: segmentation, classification at event end, decision.
 
 use super::config::RecognizerConfig;
+use super::config::N_STYLES;
 use super::decision::DecisionState;
 use super::event::{EventAccumulator, EventStep};
 use super::features::{FeatureVector, N_SIGNALS};
-use super::network::{classify, N_STYLES};
+use super::network::classify;
 use crate::Style;
 
 /// One sample of the signals the recognizer watches (SI units, ISO 8855 signs; only magnitudes
