@@ -5,20 +5,7 @@ use plotters::style::RGBColor;
 
 use crate::color::Rgb;
 
-/// Series colours in order of use: the Okabe-Ito palette, which stays distinguishable under the
-/// common forms of colour blindness and in greyscale print. Reordered so the first three (used
-/// for the three driving styles) are the most distinct.
-pub(crate) const PALETTE: [Rgb; 7] = [
-    Rgb(0x00, 0x72, 0xB2), // blue
-    Rgb(0xD5, 0x5E, 0x00), // vermillion
-    Rgb(0x00, 0x9E, 0x73), // bluish green
-    Rgb(0xCC, 0x79, 0xA7), // reddish purple
-    Rgb(0xE6, 0x9F, 0x00), // orange
-    Rgb(0x56, 0xB4, 0xE9), // sky blue
-    Rgb(0x44, 0x44, 0x44), // dark grey
-];
-
-/// The colour of item `i`: its own when set, else palette colour `i`.
+/// The colour of item `i`: its own when set, else palette colour `i` ([`Rgb::palette`]).
 pub(crate) fn series_color(own: Option<Rgb>, i: usize) -> RGBColor {
     own.unwrap_or_else(|| Rgb::palette(i)).plotters()
 }

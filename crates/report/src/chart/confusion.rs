@@ -6,6 +6,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::chart::frame::{self, text};
+use crate::color::Rgb;
 use crate::error::PlotError;
 use crate::theme;
 
@@ -139,7 +140,9 @@ impl ConfusionChart {
 
         // Row 0 is drawn at the top, as matrices are written.
         let y_of = |i: usize| (n - 1 - i) as f64;
-        let (r0, g0, b0) = (0x00 as f64, 0x72 as f64, 0xB2 as f64);
+        // Cells shade from white to the palette's first colour as the row share goes to 1.
+        let Rgb(r0, g0, b0) = Rgb::BLUE;
+        let (r0, g0, b0) = (f64::from(r0), f64::from(g0), f64::from(b0));
         for (i, row) in self.counts.iter().enumerate() {
             let row_total: u64 = row.iter().sum();
             for (j, &c) in row.iter().enumerate() {
