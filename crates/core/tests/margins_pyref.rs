@@ -5,33 +5,22 @@
 //! sweep.
 //!
 //! Python is `$STEERFEEL_PYREF_PYTHON` or `<workspace>/.venv-pyref/bin/python`. Without it this
-//! test FAILS (run `scripts/setup-pyref.sh`).
+//! test is skipped with a printed reason, or fails under `CI=true` (run `scripts/setup-pyref.sh`).
 
-use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use steerfeel_core::tuning::{loop_gain, margins_of, Hands, LoopController, LoopPlantModel};
 use steerfeel_core::{Calibration, VehicleParameters};
-
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn python() -> PathBuf {
-    let p = std::env::var_os("STEERFEEL_PYREF_PYTHON")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace().join(".venv-pyref/bin/python"));
-    assert!(
-        p.exists(),
-        "Python reference interpreter not found at {}: run scripts/setup-pyref.sh \
-         (or set STEERFEEL_PYREF_PYTHON)",
-        p.display()
-    );
-    p
-}
+use steerfeel_testkit::{require_or_skip, workspace_root, Tool};
 
 #[test]
 fn position_loop_margins_agree_with_python_control() {
+    let Some(python) = require_or_skip(
+        Tool::PyrefPython,
+        "position_loop_margins_agree_with_python_control",
+    ) else {
+        return;
+    };
     let cal = Calibration::default();
     let p = VehicleParameters::paper();
     let v = 100.0 / 3.6;
@@ -50,8 +39,8 @@ fn position_loop_margins_agree_with_python_control() {
     std::fs::create_dir_all(&dir).expect("temp dir");
     let csv = dir.join("frd.csv");
     std::fs::write(&csv, text).expect("write");
-    let out = Command::new(python())
-        .arg(workspace().join("scripts/pyref/margins_ref.py"))
+    let out = Command::new(python)
+        .arg(workspace_root().join("scripts/pyref/margins_ref.py"))
         .arg(&csv)
         .output()
         .expect("python runs");

@@ -3,15 +3,17 @@
 //! DOM with its SVG; then takes a screenshot to look at.
 //!
 //! Needs Debian's `chromium`: run `scripts/setup-chromium.sh` (as root) first. Set
-//! `STEERFEEL_CHROMIUM` to use another binary.
+//! `STEERFEEL_CHROMIUM` to use another binary. Without it the tests are skipped with a printed
+//! reason, or fail under `CI=true`.
 
 #[path = "common/sample.rs"]
 mod sample;
 
-use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::process::Command;
+use std::time::Duration;
+
+use steerfeel_testkit::{require_or_skip, run_with_watchdog, Tool};
 
 /// Flags for a quiet, offline, throw-away browser (root in CI needs --no-sandbox).
 const FLAGS: &[&str] = &[
@@ -26,66 +28,28 @@ const FLAGS: &[&str] = &[
     "--hide-scrollbars",
 ];
 
-fn chromium() -> PathBuf {
-    let path = std::env::var_os("STEERFEEL_CHROMIUM")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("/usr/bin/chromium"));
-    assert!(
-        path.exists(),
-        "headless Chromium not found at {}: run `sudo scripts/setup-chromium.sh` (installs Debian's \
-         chromium), or set STEERFEEL_CHROMIUM to a Chromium binary",
-        path.display()
-    );
-    path
-}
-
 /// Output of one Chromium run.
 struct Run {
     stdout: String,
     stderr: String,
 }
 
-/// Runs Chromium on `page` with `extra` flags and a fresh profile, killing it after 60 s.
-fn run_chromium(page: &Path, profile: &Path, extra: &[String]) -> Run {
+/// Runs `chromium` on `page` with `extra` flags and a fresh profile. The 60 s watchdog only
+/// stops a hung browser; a normal run takes a few seconds.
+fn run_chromium(chromium: &Path, page: &Path, profile: &Path, extra: &[String]) -> Run {
     let _ = std::fs::remove_dir_all(profile);
-    let mut child = Command::new(chromium())
-        .args(FLAGS)
-        .arg(format!("--user-data-dir={}", profile.display()))
-        .args(extra)
-        .arg(format!("file://{}", page.display()))
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start chromium");
-    // Drain both pipes on threads so a chatty --v=1 log cannot block the browser.
-    let mut out = child.stdout.take().expect("stdout piped");
-    let mut err = child.stderr.take().expect("stderr piped");
-    let out_t = std::thread::spawn(move || {
-        let mut s = String::new();
-        let _ = out.read_to_string(&mut s);
-        s
-    });
-    let err_t = std::thread::spawn(move || {
-        let mut s = String::new();
-        let _ = err.read_to_string(&mut s);
-        s
-    });
-    let start = Instant::now();
-    loop {
-        if let Some(status) = child.try_wait().expect("wait for chromium") {
-            assert!(status.success(), "chromium exited with {status}");
-            break;
-        }
-        if start.elapsed() > Duration::from_secs(60) {
-            let _ = child.kill();
-            panic!("chromium did not finish within 60 s");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
+    let out = run_with_watchdog(
+        Command::new(chromium)
+            .args(FLAGS)
+            .arg(format!("--user-data-dir={}", profile.display()))
+            .args(extra)
+            .arg(format!("file://{}", page.display())),
+        Duration::from_secs(60),
+    );
+    assert!(out.status.success(), "chromium exited with {}", out.status);
     Run {
-        stdout: out_t.join().unwrap_or_default(),
-        stderr: err_t.join().unwrap_or_default(),
+        stdout: out.stdout,
+        stderr: out.stderr,
     }
 }
 
@@ -112,6 +76,11 @@ fn tmp(name: &str) -> PathBuf {
 
 #[test]
 fn console_detection_catches_a_scripted_error() {
+    let Some(chromium) =
+        require_or_skip(Tool::Chromium, "console_detection_catches_a_scripted_error")
+    else {
+        return;
+    };
     // Negative control: proves the log scan below can fail with this Chromium version.
     let dir = tmp("browser-control");
     std::fs::create_dir_all(&dir).expect("create dir");
@@ -122,6 +91,7 @@ fn console_detection_catches_a_scripted_error() {
     )
     .expect("write page");
     let run = run_chromium(
+        &chromium,
         &page,
         &dir.join("profile"),
         &[
@@ -139,6 +109,12 @@ fn console_detection_catches_a_scripted_error() {
 
 #[test]
 fn report_renders_in_chromium_with_every_figure() {
+    let Some(chromium) = require_or_skip(
+        Tool::Chromium,
+        "report_renders_in_chromium_with_every_figure",
+    ) else {
+        return;
+    };
     let report = sample::report();
     let ids: Vec<String> = report.figures().map(|f| f.id.clone()).collect();
     assert_eq!(
@@ -156,8 +132,10 @@ fn report_renders_in_chromium_with_every_figure() {
     // DOM dump (with the console log) and screenshot in parallel: two cores, two browsers.
     let dom_page = page.clone();
     let dom_profile = dir.join("profile-dom");
+    let dom_chromium = chromium.clone();
     let dom = std::thread::spawn(move || {
         run_chromium(
+            &dom_chromium,
             &dom_page,
             &dom_profile,
             &[
@@ -168,6 +146,7 @@ fn report_renders_in_chromium_with_every_figure() {
         )
     });
     let _shot_run = run_chromium(
+        &chromium,
         &page,
         &dir.join("profile-shot"),
         &[

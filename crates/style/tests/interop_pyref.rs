@@ -2,41 +2,26 @@
 //! our FCM against scikit-fuzzy's `cmeans`, on the same data.
 //!
 //! Python is `$STEERFEEL_PYREF_PYTHON` or `<workspace>/.venv-pyref/bin/python`, created by
-//! `scripts/setup-pyref.sh` (which `scripts/test.sh` runs first). Without it these tests FAIL.
+//! `scripts/setup-pyref.sh` (which `scripts/test.sh` runs first). Without it these tests are skipped
+//! with a printed reason, or fail under `CI=true`.
 
 #![allow(clippy::needless_range_loop)] // index loops read clearest for small matrices
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use steerfeel_style::fcm::{fcm, random_memberships};
 use steerfeel_style::pca::{project, Pca};
 use steerfeel_style::scaler::MinMaxScaler;
+use steerfeel_testkit::workspace_root;
 
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn python() -> PathBuf {
-    let p = std::env::var_os("STEERFEEL_PYREF_PYTHON")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace().join(".venv-pyref/bin/python"));
-    assert!(
-        p.exists(),
-        "Python reference interpreter not found at {}: run scripts/setup-pyref.sh \
-         (or set STEERFEEL_PYREF_PYTHON)",
-        p.display()
-    );
-    p
-}
-
-fn run(script: &str, args: &[&Path], extra: &[String]) -> serde_json::Value {
+fn run(python: &Path, script: &str, args: &[&Path], extra: &[String]) -> serde_json::Value {
     let out_dir = args[0].parent().expect("temp dir");
     let out = out_dir.join(format!("{script}.json"));
-    let status = Command::new(python())
-        .arg(workspace().join("scripts/pyref").join(script))
+    let status = Command::new(python)
+        .arg(workspace_root().join("scripts/pyref").join(script))
         .args(args)
         .args(extra)
         .arg(&out)
@@ -95,11 +80,17 @@ fn structured_data(n: usize) -> Vec<[f64; 10]> {
 
 #[test]
 fn pca_matches_scikit_learn() {
+    let Some(python) = steerfeel_testkit::require_or_skip(
+        steerfeel_testkit::Tool::PyrefPython,
+        "pca_matches_scikit_learn",
+    ) else {
+        return;
+    };
     let data = structured_data(300);
     let dir = tempfile::tempdir().unwrap();
     let input = dir.path().join("pca.csv");
     write_rows(&input, &data);
-    let reference = run("pca_ref.py", &[&input], &[]);
+    let reference = run(&python, "pca_ref.py", &[&input], &[]);
     let ours = Pca::fit(&data).expect("fits");
     // Explained variance (n - 1 denominator) and its ratio: relative 1e-9 for all ten axes.
     let ev = floats(&reference["explained_variance"]);
@@ -146,6 +137,12 @@ fn pca_matches_scikit_learn() {
 
 #[test]
 fn fcm_matches_scikit_fuzzy_cmeans_from_the_same_start() {
+    let Some(python) = steerfeel_testkit::require_or_skip(
+        steerfeel_testkit::Tool::PyrefPython,
+        "fcm_matches_scikit_fuzzy_cmeans_from_the_same_start",
+    ) else {
+        return;
+    };
     let scaled = scaled_data();
     let pca = Pca::fit(&scaled).expect("fits");
     let p = pca.projection();
@@ -158,6 +155,7 @@ fn fcm_matches_scikit_fuzzy_cmeans_from_the_same_start() {
     write_rows(&u0_path, &u0);
     let (m, error, maxiter) = (2.0, 1e-9, 1000);
     let reference = run(
+        &python,
         "fcm_ref.py",
         &[&data_path, &u0_path],
         &[m.to_string(), error.to_string(), maxiter.to_string()],
