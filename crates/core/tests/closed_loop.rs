@@ -255,12 +255,32 @@ fn measured_torque_gradients_differ_by_style_as_the_presets_say() {
         grad(Style::Normal),
         grad(Style::Conservative),
     );
+    eprintln!(
+        "gradients at 100 km/h, Nm/g: aggressive {ga:.2} normal {gn:.2} conservative {gc:.2}"
+    );
+    // Design criterion: neighbouring styles at least 20 % apart, so a driver feels the difference
+    // (measured: 27.13 / 19.20 = 1.41 and 19.20 / 13.33 = 1.44).
     assert!(
         ga > 1.2 * gn && gn > 1.2 * gc,
         "aggressive {ga} normal {gn} conservative {gc}"
     );
-    // Near the presets' 0 g gradients (27, 19, 13 Nm/g; tanh saturation makes them a bit higher).
-    assert!((gn - 19.0).abs() < 2.9, "{gn}");
+    // Design criterion: each style steers along the gradient its feel map is designed for (the
+    // presets' 27 / 19 / 13 Nm/g at 100 km/h), within 5 %. tanh saturation makes the 2-3 Nm
+    // slope a little higher than the 0 g gradient. Measured: 27.13, 19.20, 13.33 Nm/g (0.5 %,
+    // 1.1 %, 2.5 % high).
+    let cal = Calibration::default();
+    for (style, measured) in [
+        (Style::Aggressive, ga),
+        (Style::Normal, gn),
+        (Style::Conservative, gc),
+    ] {
+        let p = feel_point(&cal.feel.speed_breakpoints_mps, map_of(&cal.feel, style), v);
+        let design = p.gradient_nm_per_mps2 * G;
+        assert!(
+            (measured / design - 1.0).abs() < 0.05,
+            "{style:?}: {measured} Nm/g, designed for {design}"
+        );
+    }
 }
 
 #[test]

@@ -178,12 +178,29 @@ fn offline_training_on_simulated_drivers() {
         let share = r.cluster_sizes.get(s) as f64 / n;
         assert!((0.12..=0.55).contains(&share), "{s:?} {share}");
     }
-    // The FCM labels follow the latent styles better than chance (1/3) per event and per driver.
-    // Measured with the current driver model: 0.50 per event, 0.50 per driver (normal and
-    // conservative drivers mix; aggressive ones are found). The README reports the figures and
-    // the paper projection's higher agreement.
-    assert!(r.fcm_agreement_with_truth.unwrap_or(0.0) > 0.45);
-    assert!(r.fcm_driver_agreement_with_truth.unwrap_or(0.0) > 0.45);
+    // The FCM labels follow the latent styles better than chance per event and per driver.
+    // regression guard: the bar it stands for is "better than chance" (1/3 for three styles);
+    // 0.45 holds today's level, measured 0.50 per event and 0.50 per driver with the current
+    // driver model (normal and conservative drivers mix; aggressive ones are found). A drop
+    // below 0.45 means the driver model or the pipeline changed, not that the criterion failed.
+    // The README reports the figures and the paper projection's higher agreement.
+    let chance = 1.0 / 3.0;
+    let (per_event, per_driver) = (
+        r.fcm_agreement_with_truth.unwrap_or(0.0),
+        r.fcm_driver_agreement_with_truth.unwrap_or(0.0),
+    );
+    assert!(
+        per_event > chance && per_driver > chance,
+        "{per_event} {per_driver}"
+    );
+    assert!(
+        per_event > 0.45,
+        "regression guard (measured 0.50): {per_event}"
+    );
+    assert!(
+        per_driver > 0.45,
+        "regression guard (measured 0.50): {per_driver}"
+    );
 }
 
 #[test]
@@ -201,13 +218,22 @@ fn one_shot_on_new_drivers_and_under_sensor_noise() {
          with sensor noise: vs FCM {fcm_noisy:.3}, vs truth {truth_noisy:.3}; largest \
          probability change {shift:.3}"
     );
+    // The README's bar for one-shot recognition of new drivers: >= 90 % against the FCM labels
+    // (measured 0.90: 18 of 20, exactly at the bar).
     assert!(fcm >= 0.90, "vs FCM {fcm}");
     // Latent styles overlap on purpose; the honest figure is reported above. Always answering
-    // "normal" would score 0.5.
-    assert!(truth >= 0.6, "vs truth {truth}");
-    // Noise costs at most 5 points. (It can also gain: drivers whose first event sits on the
+    // "normal" would score 0.5, so the criterion is "better than always normal".
+    // regression guard: 0.6 is today's measured value (12 of 20 drivers), above the 0.5 bar it
+    // stands for; a drop means the driver model or the pipeline changed.
+    assert!(truth > 0.5, "vs truth {truth}");
+    assert!(
+        truth >= 0.6,
+        "regression guard (measured 0.60): vs truth {truth}"
+    );
+    // Design bar: noise costs at most 5 points (measured: vs FCM 0.90 -> 0.95, a gain; vs truth
+    // 0.60 -> 0.55, exactly at the bar). It can also gain: drivers whose first event sits on the
     // normal / conservative boundary, with the two probabilities within 0.02, may flip either
-    // way; the README gives the measured figures.)
+    // way; the README gives the measured figures.
     assert!(fcm_noisy >= fcm - 0.05 - 1e-9, "{fcm} -> {fcm_noisy}");
     assert!(
         truth_noisy >= truth - 0.05 - 1e-9,
