@@ -7,119 +7,18 @@
 //! measure lateral deviation.
 
 use serde::Serialize;
-use thiserror::Error;
 
-/// One analytic piece of a path. Positive curvature turns left (ISO 8855).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub enum PathSegment {
-    /// A straight line.
-    Line {
-        /// Length along the path.
-        length_m: f64,
-    },
-    /// A circular arc of constant curvature (1/R, positive left).
-    Arc {
-        /// Length along the path.
-        length_m: f64,
-        /// Curvature, 1/m, positive left.
-        curvature_1pm: f64,
-    },
-    /// A clothoid: curvature varies linearly with station from `start` to `end`.
-    Clothoid {
-        /// Length along the path.
-        length_m: f64,
-        /// Curvature at the start, 1/m.
-        start_curvature_1pm: f64,
-        /// Curvature at the end, 1/m.
-        end_curvature_1pm: f64,
-    },
-}
+mod angle;
+mod error;
+mod point;
+mod projection;
+mod segment;
 
-impl PathSegment {
-    fn length_m(&self) -> f64 {
-        match *self {
-            PathSegment::Line { length_m }
-            | PathSegment::Arc { length_m, .. }
-            | PathSegment::Clothoid { length_m, .. } => length_m,
-        }
-    }
-
-    /// Curvature at distance `u_m` into the segment.
-    fn curvature_at(&self, u_m: f64) -> f64 {
-        match *self {
-            PathSegment::Line { .. } => 0.0,
-            PathSegment::Arc { curvature_1pm, .. } => curvature_1pm,
-            PathSegment::Clothoid {
-                length_m,
-                start_curvature_1pm,
-                end_curvature_1pm,
-            } => {
-                start_curvature_1pm
-                    + (end_curvature_1pm - start_curvature_1pm) * (u_m / length_m).clamp(0.0, 1.0)
-            }
-        }
-    }
-}
-
-/// Why a path could not be built.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum PathError {
-    /// A number was NaN or infinite.
-    #[error("path: `{0}` is not finite")]
-    NonFinite(&'static str),
-    /// A length or spacing was zero or negative.
-    #[error("path: `{0}` must be positive")]
-    NonPositive(&'static str),
-    /// Fewer than two distinct points.
-    #[error("path: needs at least two distinct points")]
-    TooFewPoints,
-}
-
-/// A point on the path at a station.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PathPoint {
-    /// Station (arc length from the start).
-    pub station_m: f64,
-    /// World X.
-    pub x_m: f64,
-    /// World Y.
-    pub y_m: f64,
-    /// Tangent heading, counter-clockwise from world X (continuous, not wrapped).
-    pub heading_rad: f64,
-    /// Curvature, 1/m, positive left.
-    pub curvature_1pm: f64,
-}
-
-/// Where a world point lies relative to the path.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Projection {
-    /// Station of the closest path point (may lie before 0 or past the end: the path is
-    /// extended by straight lines along its end tangents).
-    pub station_m: f64,
-    /// Signed distance from the path, positive when the point lies to the left of the path.
-    pub lateral_offset_m: f64,
-    /// Path tangent heading at the projection.
-    pub path_heading_rad: f64,
-}
-
-impl Projection {
-    /// Heading error of a body with heading `yaw_rad`: `yaw - path heading`, wrapped to (-pi, pi].
-    pub fn heading_error_rad(&self, yaw_rad: f64) -> f64 {
-        wrap_angle_rad(yaw_rad - self.path_heading_rad)
-    }
-}
-
-/// Wraps an angle to (-pi, pi].
-pub fn wrap_angle_rad(angle_rad: f64) -> f64 {
-    let two_pi = 2.0 * std::f64::consts::PI;
-    let mut a = angle_rad % two_pi;
-    if a > std::f64::consts::PI {
-        a -= two_pi;
-    } else if a <= -std::f64::consts::PI {
-        a += two_pi;
-    }
-    a
-}
+pub use angle::wrap_angle_rad;
+pub use error::PathError;
+pub use point::PathPoint;
+pub use projection::Projection;
+pub use segment::PathSegment;
 
 /// A reference path: a polyline with station, heading and curvature at every sample.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -390,117 +289,6 @@ impl Path {
     /// Curvature at station `s` (see [`Path::point_at`]).
     pub fn curvature_at(&self, station_m: f64) -> f64 {
         self.point_at(station_m).curvature_1pm
-    }
-
-    /// Projects a world point onto the whole path (closest point; O(samples)).
-    pub fn project(&self, x_m: f64, y_m: f64) -> Projection {
-        self.project_range(x_m, y_m, 0, self.station_m.len() - 1)
-    }
-
-    /// Projects a world point onto the part of the path within `window_m` of station `hint_m`.
-    /// Cheap, and it cannot jump to another branch where the path crosses itself.
-    pub fn project_near(&self, x_m: f64, y_m: f64, hint_m: f64, window_m: f64) -> Projection {
-        let w = if window_m.is_finite() {
-            window_m.abs()
-        } else {
-            0.0
-        };
-        let h = if hint_m.is_finite() { hint_m } else { 0.0 };
-        let lo = self.piece_index(h - w);
-        let hi = (self.piece_index(h + w) + 1).min(self.station_m.len() - 1);
-        self.project_range(x_m, y_m, lo, hi)
-    }
-
-    /// Closest point over pieces `[lo, hi)`; pieces at the path ends extend to infinity.
-    fn project_range(&self, x_m: f64, y_m: f64, lo: usize, hi: usize) -> Projection {
-        let last_piece = self.station_m.len() - 2;
-        let mut best = (f64::INFINITY, 0usize, 0.0f64);
-        for i in lo..hi.max(lo + 1).min(last_piece + 1) {
-            let (d2, t) = self.piece_distance2(x_m, y_m, i);
-            if d2 < best.0 {
-                best = (d2, i, t);
-            }
-        }
-        let (_, i, t) = best;
-        self.projection_on(x_m, y_m, i, t)
-    }
-
-    /// Projects a world point by walking from polyline piece `hint` (as returned by an
-    /// earlier call) to the nearest piece: forward, or else backward, while the next piece is
-    /// closer, at most about `window_m` of path either way. Costs a few pieces per call when
-    /// the point moves little between calls, and, like [`Path::project_near`], cannot jump to
-    /// another branch where the path crosses itself. Returns the projection and the piece.
-    pub fn project_local(
-        &self,
-        x_m: f64,
-        y_m: f64,
-        hint: usize,
-        window_m: f64,
-    ) -> (Projection, usize) {
-        let last_piece = self.station_m.len() - 2;
-        let spacing = self.length_m() / (last_piece + 1) as f64;
-        let max_steps = if window_m.is_finite() && spacing > 0.0 {
-            (window_m.abs() / spacing).ceil() as usize + 1
-        } else {
-            0
-        };
-        let mut i = hint.min(last_piece);
-        let (mut d2, mut t) = self.piece_distance2(x_m, y_m, i);
-        let mut moved = false;
-        for _ in 0..max_steps {
-            if i >= last_piece {
-                break;
-            }
-            let (d2n, tn) = self.piece_distance2(x_m, y_m, i + 1);
-            if d2n >= d2 {
-                break;
-            }
-            (i, d2, t, moved) = (i + 1, d2n, tn, true);
-        }
-        if !moved {
-            for _ in 0..max_steps {
-                if i == 0 {
-                    break;
-                }
-                let (d2p, tp) = self.piece_distance2(x_m, y_m, i - 1);
-                if d2p >= d2 {
-                    break;
-                }
-                (i, d2, t) = (i - 1, d2p, tp);
-            }
-        }
-        (self.projection_on(x_m, y_m, i, t), i)
-    }
-
-    /// Squared distance from a point to piece `i` and the foot's parameter on it; the first
-    /// and last pieces extend to infinity.
-    fn piece_distance2(&self, x_m: f64, y_m: f64, i: usize) -> (f64, f64) {
-        let last_piece = self.station_m.len() - 2;
-        let (ax, ay) = (self.x_m[i], self.y_m[i]);
-        let (dx, dy) = (self.x_m[i + 1] - ax, self.y_m[i + 1] - ay);
-        let len2 = dx * dx + dy * dy;
-        let mut t = ((x_m - ax) * dx + (y_m - ay) * dy) / len2;
-        let t_min = if i == 0 { f64::NEG_INFINITY } else { 0.0 };
-        let t_max = if i == last_piece { f64::INFINITY } else { 1.0 };
-        t = t.clamp(t_min, t_max);
-        let (px, py) = (ax + t * dx, ay + t * dy);
-        ((x_m - px).powi(2) + (y_m - py).powi(2), t)
-    }
-
-    /// The projection of a point whose foot lies at parameter `t` on piece `i`.
-    fn projection_on(&self, x_m: f64, y_m: f64, i: usize, t: f64) -> Projection {
-        let (ax, ay) = (self.x_m[i], self.y_m[i]);
-        let (dx, dy) = (self.x_m[i + 1] - ax, self.y_m[i + 1] - ay);
-        let len = dx.hypot(dy);
-        let station = self.station_m[i] + t * (self.station_m[i + 1] - self.station_m[i]);
-        // Left of the chord is positive: z-component of chord x (point - foot).
-        let (px, py) = (ax + t * dx, ay + t * dy);
-        let lateral = (dx * (y_m - py) - dy * (x_m - px)) / len;
-        Projection {
-            station_m: station,
-            lateral_offset_m: lateral,
-            path_heading_rad: self.point_at(station).heading_rad,
-        }
     }
 }
 
