@@ -19,7 +19,7 @@ fn mean(xs: &[f64]) -> f64 {
 
 #[test]
 fn tolerance_means_are_the_comfort_anchors() {
-    // DESIGN.md §4: 4.5 / 3.0 / 2.0 m/s^2.
+    // The comfort anchors in `steerfeel_sim::driver::style_params`'s module doc: 4.5 / 3.0 / 2.0 m/s^2.
     for (style, want) in [
         (Style::Aggressive, 4.5),
         (Style::Normal, 3.0),

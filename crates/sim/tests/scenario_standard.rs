@@ -1,5 +1,6 @@
 //! The standard scenarios as data: names, defaults, geometry and the numbers they are built
-//! from, checked against the formulas in the issue and DESIGN.md.
+//! from, checked against formulas computed here from the raw numbers (the steady-state steering
+//! angle of `docs/plant-contract.md`, curvature x v^2 = lateral acceleration).
 
 use std::f64::consts::PI;
 use steerfeel_core::Style;

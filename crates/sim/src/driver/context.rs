@@ -20,7 +20,8 @@ pub struct DriverContext {
 }
 
 impl DriverContext {
-    /// The `paper` preset (DESIGN.md §4, axle distances swapped): L = 2.70 m, i_s = 16,
+    /// The `paper` preset (Guan et al. 2025, Table 3, axle distances swapped; the plant contract,
+    /// `docs/plant-contract.md`): L = 2.70 m, i_s = 16,
     /// K = m/L (lr/Cf - lf/Cr) with m 1800 kg, lf 1.02 m, lr 1.68 m, Cf 68 000, Cr 64 000 N/rad,
     /// width 1.85 m (a mid-size car; the paper gives none), stepped at 1 kHz.
     pub fn paper_defaults() -> DriverContext {

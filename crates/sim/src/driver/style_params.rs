@@ -7,7 +7,7 @@
 //!
 //! Anchor for the lateral-acceleration tolerance: comfort studies of curve driving rate
 //! 2 m/s^2 as too slow, 3 m/s^2 as balanced and 4 m/s^2 as too fast, so the style means are
-//! 2.0 / 3.0 / 4.5 m/s^2 (conservative / normal / aggressive, DESIGN.md §4). The other means
+//! 2.0 / 3.0 / 4.5 m/s^2 (conservative / normal / aggressive). The other means
 //! and spreads are our choice, sized so neighbouring styles overlap by roughly one standard
 //! deviation.
 

@@ -1,6 +1,6 @@
 //! The ISO 3888-1 double lane change: cone track, centre-line path, and the scenario.
 //!
-//! Track (DESIGN.md §4, w = vehicle width):
+//! Track (ISO 3888-1, w = vehicle width):
 //!
 //! | section | length | width | lane centre |
 //! |---|---|---|---|

@@ -185,7 +185,7 @@ impl Scenario {
     }
 }
 
-/// The standard scenario of `kind` with the defaults of the issue: static at standstill, double
+/// The standard scenario of `kind` with its defaults: static at standstill, double
 /// lane change at 60 km/h for `ctx`'s vehicle width, robot on-center weave at 100 km/h, 0.2 Hz,
 /// 0.2 g, return from 90 deg at 35 km/h, and the course sized for `style`. `speed_mps`
 /// overrides the speed, except on the course, where the driver chooses it (giving one there is

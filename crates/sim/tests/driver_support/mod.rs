@@ -1,4 +1,4 @@
-//! A small test plant, written independently of the lead's simulator, to close the loop
+//! A small test plant, written independently of `steerfeel-sim`'s plant, to close the loop
 //! around the driver models: a linear-tire single-track vehicle (force clamped at mu Fz) and
 //! a two-inertia column (steering wheel on a torsion bar, column with boost assist, smoothed
 //! Coulomb friction, aligning torque from a fixed trail). Numbers from the plant contract
