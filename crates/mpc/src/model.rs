@@ -27,7 +27,7 @@ const GRAVITY_MPS2: f64 = 9.81;
 /// Physical parameters of the steering system and the vehicle, in SI units, torques and angles at the
 /// column unless the name says otherwise.
 ///
-/// `Default` is the plant contract (`docs/plant.md`, the `paper` vehicle preset): Table 3 of Guan et
+/// `Default` is the plant contract (`docs/plant-contract.md`, the `paper` vehicle preset): Table 3 of Guan et
 /// al. (2025) with the two axle distances swapped so that the car understeers (3.3 deg/g).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
