@@ -1,7 +1,10 @@
 //! The writer: temporary file beside the target, then rename.
 
+use std::fs::{File, OpenOptions};
 use std::io::Write;
 use std::path::Path;
+
+use tempfile::TempPath;
 
 use crate::{Durability, WriteError};
 
@@ -13,10 +16,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
 
 /// Writes `bytes` to `path` atomically, flushing to the disk first if `durability` asks.
 ///
-/// The temporary file is `.NAME.XXXXXX.tmp` in `path`'s directory (hidden and named, so a
-/// leftover after a crash is harmless and recognisable). It is created with the permissions
-/// `File::create` would give (`0o666` less the umask on Unix), so the result does not depend on
-/// the file having been written atomically.
+/// The temporary file is `.NAME.PID.N.tmp` in `path`'s directory (hidden and named, so a
+/// leftover after a crash is harmless and recognisable), created with `create_new` and the
+/// permissions `File::create` gives, then renamed over `path` by [`tempfile::TempPath::persist`];
+/// on any error the [`tempfile::TempPath`] removes it. The file is created here rather than by
+/// `tempfile::Builder` so that an error carries the OS message alone, as `File::create`'s would.
 pub fn write_atomic_with(
     path: &Path,
     bytes: &[u8],
@@ -37,23 +41,44 @@ pub fn write_atomic_with(
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "out".into());
-    let prefix = format!(".{name}.");
-    let mut builder = tempfile::Builder::new();
-    builder.prefix(&prefix).suffix(".tmp");
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        builder.permissions(std::fs::Permissions::from_mode(0o666));
-    }
-    // Dropping the temporary file on any error below removes it.
-    let mut tmp = builder.tempfile_in(dir).map_err(fail("write"))?;
-    tmp.write_all(bytes).map_err(fail("write"))?;
+    let (mut file, tmp) = create_beside(dir, &name).map_err(fail("write"))?;
+    file.write_all(bytes).map_err(fail("write"))?;
     if durability == Durability::Sync {
-        tmp.as_file().sync_all().map_err(fail("flush"))?;
+        file.sync_all().map_err(fail("flush"))?;
     }
+    // Closed before the rename, which some platforms refuse on an open file.
+    drop(file);
     tmp.persist(path)
-        .map(drop)
         .map_err(|e| fail("rename into place")(e.error))
+}
+
+/// Creates a new, unique hidden file in `dir`, owned by the returned [`TempPath`] until
+/// persisted.
+fn create_beside(dir: &Path, name: &str) -> std::io::Result<(File, TempPath)> {
+    let pid = std::process::id();
+    let mut n = 0u32;
+    loop {
+        let candidate = dir.join(format!(".{name}.{pid}.{n}.tmp"));
+        match OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&candidate)
+        {
+            // Owned only once created, so a name taken by someone else is never removed.
+            Ok(file) => {
+                return match TempPath::try_from_path(&candidate) {
+                    Ok(tmp) => Ok((file, tmp)),
+                    Err(e) => {
+                        let _ = std::fs::remove_file(&candidate);
+                        Err(e)
+                    }
+                }
+            }
+            // Another thread of this process is writing the same target: take the next name.
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && n < 1000 => n += 1,
+            Err(e) => return Err(e),
+        }
+    }
 }
 
 #[cfg(test)]
@@ -91,6 +116,7 @@ mod tests {
         std::fs::write(path.join("keep"), b"k").unwrap();
         let e = write_atomic(&path, b"x").unwrap_err();
         assert_eq!(e.action, "rename into place");
+        assert_eq!(e.to_string(), format!("cannot write {}", path.display()));
         let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
         assert_eq!(names.len(), 1, "only the directory is left");
     }
