@@ -8,7 +8,7 @@
 use crate::controller::{EcuOutput, EcuSensors, EpsController, FeelSignals};
 use crate::plant::PlantConfig;
 use steerfeel_core::{
-    step, Calibration, CalibrationError, ControllerConfig, ControllerState, Status, StepInput,
+    step, Calibration, CalibrationError, ControllerConfig, ControllerState, InputFault, Status, StepInput,
     StepOutput, Style, VehicleParameters,
 };
 
@@ -75,7 +75,19 @@ pub struct PersonalizedController {
     state: ControllerState,
     style: Style,
     last: Option<StepOutput>,
+    steps: u64,
     fault_steps: u64,
+    limited_steps: u64,
+    first_fault: Option<FirstFault>,
+}
+
+/// The first input fault a controller's core reported.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FirstFault {
+    /// What was wrong.
+    pub fault: InputFault,
+    /// Steps taken before the faulted one (its time is `step * CONTROL_PERIOD_S`).
+    pub step: u64,
 }
 
 impl PersonalizedController {
@@ -89,7 +101,10 @@ impl PersonalizedController {
             state,
             style,
             last: None,
+            steps: 0,
             fault_steps: 0,
+            limited_steps: 0,
+            first_fault: None,
         })
     }
 
@@ -128,9 +143,21 @@ impl PersonalizedController {
             &mut self.state,
             &step_input(sensors, self.style),
         );
-        if matches!(out.status, Status::Fault(_) | Status::Recovering) {
-            self.fault_steps += 1;
+        match out.status {
+            Status::Fault(fault) => {
+                self.fault_steps += 1;
+                if self.first_fault.is_none() {
+                    self.first_fault = Some(FirstFault {
+                        fault,
+                        step: self.steps,
+                    });
+                }
+            }
+            Status::Recovering => self.fault_steps += 1,
+            Status::Limited => self.limited_steps += 1,
+            Status::Ok => {}
         }
+        self.steps += 1;
         self.last = Some(out);
         out
     }
@@ -138,6 +165,16 @@ impl PersonalizedController {
     /// Steps the core spent faulted or recovering (its output ramping to zero).
     pub fn fault_steps(&self) -> u64 {
         self.fault_steps
+    }
+
+    /// Steps whose output the core's limiter clipped.
+    pub fn limited_steps(&self) -> u64 {
+        self.limited_steps
+    }
+
+    /// The first input fault, if the core reported one.
+    pub fn first_fault(&self) -> Option<FirstFault> {
+        self.first_fault
     }
 }
 

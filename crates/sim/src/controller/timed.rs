@@ -42,6 +42,12 @@ impl<C: EpsController> Timed<C> {
     pub fn times(&self) -> Option<StepTimes> {
         step_times(&self.durations_ns)
     }
+
+    /// Mean of the recorded step times, µs (`None` before any step).
+    pub fn mean_us(&self) -> Option<f64> {
+        let n = self.durations_ns.len();
+        (n > 0).then(|| self.durations_ns.iter().sum::<u64>() as f64 * 1e-3 / n as f64)
+    }
 }
 
 /// Order statistics of durations in ns, reported in µs.

@@ -131,6 +131,18 @@ pub struct RunMetrics {
 }
 
 impl RunMetrics {
+    /// The test's own peak torsion-bar torque, where it has one: the static test's peak, the
+    /// double lane change's maximum, the on-center torque at 0.1 g.
+    pub fn peak_torque_nm(&self) -> Option<f64> {
+        if let Some(s) = &self.static_steering {
+            return Some(s.peak_torque_nm);
+        }
+        if let Some(d) = &self.double_lane_change {
+            return Some(d.max_torque_nm);
+        }
+        self.on_center.as_ref().and_then(|o| o.torque_at_0p1g_nm)
+    }
+
     /// Pretty JSON (non-finite numbers become `null`).
     pub fn to_json_pretty(&self) -> String {
         serde_json::to_string_pretty(self).unwrap_or_else(|_| "{}".to_string())

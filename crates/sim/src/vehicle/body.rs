@@ -35,6 +35,19 @@ impl RoadSurface {
     pub const WET: RoadSurface = RoadSurface { mu: 0.5 };
     /// Packed snow, mu 0.3.
     pub const SNOW: RoadSurface = RoadSurface { mu: 0.3 };
+
+    /// `dry`, `wet` or `snow` for the three named surfaces, `custom` for any other friction.
+    pub fn name(self) -> &'static str {
+        if self == Self::DRY {
+            "dry"
+        } else if self == Self::WET {
+            "wet"
+        } else if self == Self::SNOW {
+            "snow"
+        } else {
+            "custom"
+        }
+    }
 }
 
 /// Body state: world pose, body-frame velocities, achieved longitudinal acceleration.
