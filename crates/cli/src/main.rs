@@ -1,9 +1,9 @@
 //! The `steerfeel` binary: parses flags into validated arguments and calls the libraries.
 //! Errors print as one line on stderr with a non-zero exit.
 
+mod args;
+mod bars;
 mod cmd;
-mod demo;
-mod plots;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -52,8 +52,22 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", one_line(&e));
             ExitCode::FAILURE
         }
     }
+}
+
+/// The error and its causes on one line, each cause once: a library error whose text already
+/// carries its cause (an OS error, say) does not print that cause again.
+fn one_line(e: &anyhow::Error) -> String {
+    let mut text = e.to_string();
+    for cause in e.chain().skip(1) {
+        let c = cause.to_string();
+        if !text.contains(&c) {
+            text.push_str(": ");
+            text.push_str(&c);
+        }
+    }
+    text
 }

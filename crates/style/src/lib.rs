@@ -4,7 +4,7 @@
 //! -> outlier screening ([`screening`]) -> min-max scaling ([`scaler`]) -> PCA to 3D ([`pca`])
 //! -> Fuzzy C-Means ([`fcm`]) -> 3-10-3 network on membership degrees ([`bpnn`]) -> the model
 //! artifact ([`model`]) that `steerfeel_core::recognizer` runs online. [`recognize`] and
-//! [`population`] are the entry points the CLI calls.
+//! [`population`] are the entry points the CLI calls; [`text`] prints their reports.
 
 // Small dense linear algebra reads clearest with explicit indices (w[j][k] * y[k]).
 #![allow(clippy::needless_range_loop)]
@@ -22,6 +22,7 @@ pub mod rng;
 pub mod scaler;
 pub mod screening;
 pub mod segment;
+pub mod text;
 pub mod train;
 
 use serde::Serialize;

@@ -3,30 +3,28 @@
 //! cost of each step, measured inside the runs.
 
 use anyhow::{bail, Context, Result};
+use steerfeel_demo::run_pool::compare_rows;
 use clap::Args;
 use std::path::PathBuf;
 use steerfeel_core::Style;
-use steerfeel_sim::compare::{compare_one, ratios, CompareRow, Tracker, COMPARE_SCENARIOS};
+use steerfeel_sim::compare::{ratios, CompareRow};
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::io::atomic_write;
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
-use super::population::progress_bar;
+use crate::bars::Bars;
+
+const EXAMPLES: &str = "Examples:
+  steerfeel compare
+  steerfeel compare --out compare.json --ratios ratios.json
+  steerfeel compare --mu 0.5 --vehicle rav4-2017";
 
 /// Arguments of `compare`.
 ///
-/// Examples:
-///   steerfeel compare
-///   steerfeel compare --out compare.json --ratios ratios.json
-///   steerfeel compare --mu 0.5 --vehicle rav4-2017
-///
 /// Runs are sequential on one thread so the measured step times are not disturbed by one another.
 #[derive(Args)]
-#[command(
-    verbatim_doc_comment,
-    after_help = "Examples:\n  steerfeel compare\n  steerfeel compare --out compare.json --ratios ratios.json\n  steerfeel compare --mu 0.5 --vehicle rav4-2017"
-)]
+#[command(after_help = EXAMPLES)]
 pub struct CompareArgs {
     /// Write the rows as a JSON array here.
     #[arg(long)]
@@ -52,21 +50,7 @@ pub fn run(args: &CompareArgs) -> Result<()> {
         eps: EpsParams::default(),
         road: RoadSurface { mu: args.mu },
     };
-    let n = Style::ALL.len() * COMPARE_SCENARIOS.len() * Tracker::ALL.len();
-    let bar = progress_bar(n, "comparing");
-    let mut rows: Vec<CompareRow> = Vec::with_capacity(n);
-    for style in Style::ALL {
-        for kind in COMPARE_SCENARIOS {
-            for tracker in Tracker::ALL {
-                let (row, _) = compare_one(&plant, style, kind, tracker).with_context(|| {
-                    format!("{} {} {}", style.name(), kind.name(), tracker.name())
-                })?;
-                rows.push(row);
-                bar.inc(1);
-            }
-        }
-    }
-    bar.finish_and_clear();
+    let rows = compare_rows(&plant, &Style::ALL, &Bars::default())?;
     let ratio_rows = ratios(&rows);
     if let Some(path) = &args.out {
         let json = serde_json::to_string_pretty(&rows)?;

@@ -1,16 +1,14 @@
-//! `steerfeel demo`: the whole paper end to end on built-in defaults, no input files.
+//! `steerfeel demo`: the whole paper end to end on built-in defaults, no input files
+//! (`steerfeel_demo::run`).
 
 use anyhow::{bail, Result};
 use clap::Args;
 use std::path::PathBuf;
+use steerfeel_demo::{stdout_table::stdout_table, DemoConfig};
 
-use crate::cmd::population::default_threads;
-use crate::demo::{self, DemoConfig};
+use crate::bars::{default_threads, Bars};
 
-const EXAMPLES: &str = "Writes DIR/index.html (one self-contained page), DIR/summary.json (every \
-metric), DIR/timings.json and DIR/plots/*.svg|png.
-
-Examples:
+const EXAMPLES: &str = "Examples:
   steerfeel demo
   steerfeel demo --out report --seed 7
   steerfeel demo --quick --out /tmp/quick";
@@ -21,13 +19,8 @@ Examples:
 /// new drivers online, runs static steering, double lane change, on-center and return-to-center
 /// for each style with the personalized controller (PID and MPC trackers) and the baseline on
 /// dry, wet and snowy roads, computes the position loop's margins against Table 2, and writes
-/// DIR/index.html (one self-contained page), DIR/summary.json (every metric), DIR/timings.json
-/// and DIR/plots/*.svg|png.
-///
-/// Examples:
-///   steerfeel demo
-///   steerfeel demo --out report --seed 7
-///   steerfeel demo --quick --out /tmp/quick
+/// DIR/index.html (one self-contained page), DIR/summary.json (every metric), DIR/timings.json,
+/// DIR/compare.json and DIR/plots/*.svg|png.
 #[derive(Args)]
 #[command(verbatim_doc_comment, after_help = EXAMPLES)]
 pub struct DemoArgs {
@@ -60,12 +53,21 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     if args.drivers == Some(0) || args.new_drivers == Some(0) {
         bail!("--drivers and --new-drivers must be at least 1");
     }
-    demo::run(&DemoConfig {
+    let config = DemoConfig {
         out: args.out.clone(),
         seed: args.seed,
         quick: args.quick,
         threads,
         drivers: args.drivers,
         new_drivers: args.new_drivers,
-    })
+    };
+    let done = steerfeel_demo::run(&config, &Bars::default())?;
+    println!("{}", stdout_table(&done.summary));
+    println!("stage times:");
+    for (name, s) in &done.times.stages {
+        println!("  {name:<22} {s:>7.2} s");
+    }
+    println!("  {:<22} {:>7.2} s", "total", done.total_s);
+    println!("report: {}", done.index_html.display());
+    Ok(())
 }

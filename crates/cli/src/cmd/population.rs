@@ -2,23 +2,22 @@
 
 use anyhow::{bail, Result};
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::population::{drive_population, write_population};
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
+use crate::bars::{default_threads, progress_bar};
+use steerfeel_demo::population::simulated_s;
+
+const EXAMPLES: &str = "Examples:
+  steerfeel population --drivers 30 --seed 1 --out pop
+  steerfeel population --drivers 20 --seed 99 --out new-drivers --vehicle rav4-2017";
+
 /// Arguments of `population`.
-///
-/// Examples:
-///   steerfeel population --drivers 30 --seed 1 --out pop
-///   steerfeel population --drivers 20 --seed 99 --out new-drivers --vehicle rav4-2017
 #[derive(Args)]
-#[command(
-    verbatim_doc_comment,
-    after_help = "Examples:\n  steerfeel population --drivers 30 --seed 1 --out pop\n  steerfeel population --drivers 20 --seed 99 --out new-drivers --vehicle rav4-2017"
-)]
+#[command(after_help = EXAMPLES)]
 pub struct PopulationArgs {
     /// Number of drivers (1:2:1 aggressive / normal / conservative).
     #[arg(long, default_value_t = 30)]
@@ -35,25 +34,6 @@ pub struct PopulationArgs {
     /// Worker threads (default: the machine's cores).
     #[arg(long)]
     threads: Option<usize>,
-}
-
-/// A progress bar on stderr for `n` items, hidden when stderr is not a terminal.
-pub fn progress_bar(n: usize, what: &str) -> ProgressBar {
-    let bar = ProgressBar::new(n as u64);
-    bar.set_style(
-        ProgressStyle::with_template(
-            "{prefix:>12} [{bar:30}] {pos}/{len} {elapsed_precise} eta {eta}",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> "),
-    );
-    bar.set_prefix(what.to_string());
-    bar
-}
-
-/// Default worker count: the machine's cores.
-pub fn default_threads() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
 /// Runs `population`.
@@ -77,10 +57,7 @@ pub fn run(args: &PopulationArgs) -> Result<()> {
     )?;
     bar.finish_and_clear();
     write_population(&args.out, &runs)?;
-    let simulated_s: f64 = runs
-        .iter()
-        .map(|r| r.trace.last().map_or(0.0, |s| s.time_s))
-        .sum();
+    let simulated_s = simulated_s(&runs);
     println!(
         "{} drivers, {:.0} s driven, in {:.1} s -> {}",
         runs.len(),

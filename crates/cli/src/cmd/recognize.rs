@@ -1,24 +1,26 @@
 //! `steerfeel recognize`: the online recognizer over one log, or scored over a population.
 
 use anyhow::{bail, Context, Result};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use std::path::PathBuf;
-use steerfeel_core::Style;
-use steerfeel_style::{
-    recognize_log, score_population, ColumnMap, Model, PopulationScore, RecognitionReport,
-    RecognizerMode,
-};
+use steerfeel_style::text::{population_text, recognition_text};
+use steerfeel_style::{recognize_log, score_population, ColumnMap, Model};
+
+use crate::args::ModeArg;
 
 /// Shown at the end of `--help`.
-const EXAMPLES: &str = "Examples:\n  steerfeel recognize --model model.json --log pop/driver_003.csv\n  steerfeel recognize --model model.json --log drive.csv --mode continuous --json\n  steerfeel recognize --model model.json --log comma2k19-rav4-60s.csv \\\n      --columns crates/style/maps/comma2k19-rav4.toml\n  steerfeel recognize --model model.json --population new-drivers --json";
+const EXAMPLES: &str = "Examples:
+  steerfeel recognize --model model.json --log pop/driver_003.csv
+  steerfeel recognize --model model.json --log drive.csv --mode continuous --json
+  steerfeel recognize --model model.json --log comma2k19-rav4-60s.csv \\
+      --columns crates/style/maps/comma2k19-rav4.toml
+  steerfeel recognize --model model.json --population new-drivers --json";
 
 /// Arguments of `recognize`.
 ///
 /// Runs the model through the online recognizer (the same per-sample update as on the ECU).
 /// Once mode (the paper's) decides on the first steering event and locks; continuous mode
 /// follows a sustained change of style (confidence + hysteresis, thresholds in the model).
-///
-/// Examples: `EXAMPLES`, shown by `--help`.
 #[derive(Args)]
 #[command(verbatim_doc_comment, after_help = EXAMPLES)]
 pub struct RecognizeArgs {
@@ -46,22 +48,10 @@ pub struct RecognizeArgs {
     json: bool,
 }
 
-/// Recognizer mode on the command line.
-#[derive(Clone, Copy, ValueEnum)]
-pub enum ModeArg {
-    /// The paper's: the first event decides.
-    Once,
-    /// Follow sustained changes.
-    Continuous,
-}
-
 /// Runs `recognize`.
 pub fn run(args: &RecognizeArgs) -> Result<()> {
     let model = Model::load(&args.model)?;
-    let mode = match args.mode {
-        ModeArg::Once => RecognizerMode::Once,
-        ModeArg::Continuous => RecognizerMode::Continuous,
-    };
+    let mode = args.mode.into();
     if let Some(dir) = &args.population {
         let score = score_population(&model, dir, mode)?;
         if args.json {
@@ -82,7 +72,7 @@ pub fn run(args: &RecognizeArgs) -> Result<()> {
     if args.json {
         emit(&format!("{}\n", to_json(&report)?))?;
     } else {
-        emit(&log_text(&report))?;
+        emit(&recognition_text(&report))?;
     }
     Ok(())
 }
@@ -101,73 +91,3 @@ fn to_json<T: serde::Serialize>(value: &T) -> Result<String> {
     serde_json::to_string_pretty(value).context("serializing the result")
 }
 
-fn probs_text(p: &[f64; 3]) -> String {
-    Style::ALL
-        .iter()
-        .map(|s| format!("{} {:.3}", s.name(), p[s.index()]))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-fn log_text(r: &RecognitionReport) -> String {
-    let mut s = format!(
-        "{} samples over {:.1} s ({} skipped as non-finite), mode {}\n",
-        r.samples, r.duration_s, r.samples_skipped, r.mode
-    );
-    for (i, e) in r.events.iter().enumerate() {
-        s.push_str(&format!(
-            "  event {:>3}: {:>8.2}-{:>8.2} s, {:>4} samples, {:<12} ({}) -> {}\n",
-            i + 1,
-            e.start_time_s,
-            e.end_time_s,
-            e.samples,
-            e.style.map_or("-", |x| x.name()),
-            probs_text(&e.probabilities.to_array()),
-            e.decision.map_or("-", |x| x.name()),
-        ));
-    }
-    match r.style {
-        Some(style) => s.push_str(&format!(
-            "style: {} ({}), {} event(s) used\n",
-            style.name(),
-            probs_text(&r.probabilities.to_array()),
-            r.events_used
-        )),
-        None => s.push_str(&format!(
-            "{}\n",
-            r.message
-                .as_deref()
-                .unwrap_or("no steering event; no style recognized")
-        )),
-    }
-    s
-}
-
-fn population_text(p: &PopulationScore) -> String {
-    let name = |s: Option<Style>| s.map_or("-", |x| x.name());
-    let mut s = format!(
-        "{:<8} {:<18} {:<13} {:<13} {:<13} {:>6}  probabilities\n",
-        "driver", "log", "truth", "recognized", "fcm", "events"
-    );
-    for r in &p.rows {
-        s.push_str(&format!(
-            "{:<8} {:<18} {:<13} {:<13} {:<13} {:>6}  {}\n",
-            r.driver,
-            r.log,
-            name(r.truth_style),
-            name(r.recognized_style),
-            name(r.fcm_style),
-            r.events_used,
-            probs_text(&r.probabilities.to_array())
-        ));
-    }
-    s.push_str(&format!(
-        "{} drivers, mode {}: accuracy vs latent truth {:.1} %, vs FCM labels {:.1} %, {} without an event\n",
-        p.drivers,
-        p.mode,
-        100.0 * p.accuracy_vs_truth,
-        100.0 * p.accuracy_vs_fcm,
-        p.drivers_without_event
-    ));
-    s
-}

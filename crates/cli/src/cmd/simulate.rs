@@ -3,8 +3,8 @@
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
-use steerfeel_core::recognizer::RecognizerMode;
 use steerfeel_core::{Calibration, Style};
+use steerfeel_demo::run_plots::{write_run_plots, FeelTarget};
 use steerfeel_sim::controller::personalized::core_vehicle_parameters;
 use steerfeel_sim::controller::{
     BaselineController, EpsController, PersonalizedController, PersonalizedMpcController,
@@ -19,24 +19,24 @@ use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
 use steerfeel_sim::trace::{trace_to_csv, CsvColumns};
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
+use crate::args::{ModeArg, ScenarioArg, StyleArg};
+
+const EXAMPLES: &str = "Examples:
+  steerfeel simulate --scenario dlc --out dlc.csv
+  steerfeel simulate --scenario on-center --mu 0.5 --out oc.csv --metrics oc.json
+  steerfeel simulate --scenario course --driver-style aggressive --seed 7 --out course.csv
+  steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv
+  steerfeel simulate --scenario on-center --controller personalized --tracker mpc --out oc.csv
+  steerfeel simulate --scenario on-center --controller personalized --style conservative \\
+      --out oc.csv --plot plots";
+
 /// Arguments of `simulate`.
-///
-/// Examples:
-///   steerfeel simulate --scenario dlc --out dlc.csv
-///   steerfeel simulate --scenario on-center --mu 0.5 --out oc.csv --metrics oc.json
-///   steerfeel simulate --scenario course --driver-style aggressive --seed 7 --out course.csv
-///   steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv
-///   steerfeel simulate --scenario on-center --controller personalized --tracker mpc --out oc.csv
-///   steerfeel simulate --scenario on-center --controller personalized --style conservative --out oc.csv --plot plots
 #[derive(Args)]
-#[command(
-    verbatim_doc_comment,
-    after_help = "Examples:\n  steerfeel simulate --scenario dlc --out dlc.csv\n  steerfeel simulate --scenario on-center --mu 0.5 --out oc.csv --metrics oc.json\n  steerfeel simulate --scenario course --driver-style aggressive --seed 7 --out course.csv\n  steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv\n  steerfeel simulate --scenario on-center --controller personalized --tracker mpc --out oc.csv\n  steerfeel simulate --scenario on-center --controller personalized --style conservative --out oc.csv --plot plots"
-)]
+#[command(after_help = EXAMPLES)]
 pub struct SimulateArgs {
-    /// Scenario: static, dlc, on-center, return or course.
-    #[arg(long)]
-    scenario: String,
+    /// Scenario.
+    #[arg(long, value_enum)]
+    scenario: ScenarioArg,
     /// Speed in km/h (default: the scenario's own; not allowed on the course).
     #[arg(long)]
     speed_kph: Option<f64>,
@@ -87,27 +87,6 @@ pub struct SimulateArgs {
     log_rate_hz: f64,
 }
 
-/// A driving style on the command line.
-#[derive(Clone, Copy, ValueEnum)]
-pub enum StyleArg {
-    /// Aggressive.
-    Aggressive,
-    /// Normal.
-    Normal,
-    /// Conservative.
-    Conservative,
-}
-
-impl From<StyleArg> for Style {
-    fn from(s: StyleArg) -> Style {
-        match s {
-            StyleArg::Aggressive => Style::Aggressive,
-            StyleArg::Normal => Style::Normal,
-            StyleArg::Conservative => Style::Conservative,
-        }
-    }
-}
-
 /// An EPS controller on the command line.
 #[derive(Clone, Copy, ValueEnum, PartialEq, Eq)]
 pub enum ControllerArg {
@@ -115,15 +94,6 @@ pub enum ControllerArg {
     Baseline,
     /// The personalized steering-feel controller (steerfeel-core).
     Personalized,
-}
-
-/// The online recognizer's decision mode.
-#[derive(Clone, Copy, ValueEnum, PartialEq, Eq)]
-pub enum ModeArg {
-    /// The first event decides and locks.
-    Once,
-    /// Keeps recognizing, with confidence and hysteresis.
-    Continuous,
 }
 
 /// The personalized controller's steering-position tracker.
@@ -137,7 +107,7 @@ pub enum TrackerArg {
 
 /// Runs `simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
-    let kind: ScenarioKind = args.scenario.parse()?;
+    let kind: ScenarioKind = args.scenario.into();
     if !(args.mu.is_finite() && args.mu > 0.0 && args.mu <= 1.5) {
         bail!("--mu must be in (0, 1.5], got {}", args.mu);
     }
@@ -150,7 +120,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let style = StyleParams::typical(args.driver_style.into());
     let ctx = driver_context(&vehicle);
     let scenario = standard_scenario(kind, &ctx, &style, args.speed_kph.map(|v| v / 3.6))
-        .with_context(|| format!("scenario `{}`", args.scenario))?;
+        .with_context(|| format!("scenario `{}`", kind.name()))?;
     if let Some(v_crit) = vehicle.critical_speed_mps() {
         if scenario.nominal_speed_mps() > v_crit || kind == ScenarioKind::Course {
             eprintln!(
@@ -185,6 +155,15 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         Some(path) => load_calibration(path)?,
         None => Calibration::for_vehicle(&core_vehicle_parameters(&spec.plant)),
     };
+    if args.controller == ControllerArg::Personalized {
+        match &args.calibration {
+            Some(path) => eprintln!("calibration: {}", path.display()),
+            None => eprintln!(
+                "calibration: default for vehicle `{}`",
+                spec.plant.vehicle.name
+            ),
+        }
+    }
     if args.recognizer_model.is_some()
         && (args.controller != ControllerArg::Personalized || args.tracker != TrackerArg::Pid)
     {
@@ -192,10 +171,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     }
     if let Some(path) = &args.recognizer_model {
         let model = steerfeel_style::model::Model::load(path)?;
-        let mode = match args.recognizer_mode {
-            ModeArg::Once => RecognizerMode::Once,
-            ModeArg::Continuous => RecognizerMode::Continuous,
-        };
+        let mode = args.recognizer_mode.into();
         let inner = PersonalizedController::new(&calibration, feel_style)?;
         let mut c = RecognizingController::new(inner, model.recognizer_config(mode))
             .map_err(|e| anyhow::anyhow!("{}: recognizer: {e}", path.display()))?;
@@ -207,13 +183,17 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
                 s.time_s
             );
         }
+        let target = FeelTarget {
+            calibration: &calibration,
+            style: feel_style,
+        };
         return finish(
             args,
             &spec,
             result,
             CsvColumns::WithFeelSignals,
             c.name(),
-            feel_style,
+            Some(target),
         );
     }
     let (mut controller, columns): (Box<dyn EpsController>, CsvColumns) =
@@ -235,7 +215,11 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             ),
         };
     let result = run_scenario(&spec, controller.as_mut())?;
-    finish(args, &spec, result, columns, controller.name(), feel_style)
+    let target = (args.controller == ControllerArg::Personalized).then_some(FeelTarget {
+        calibration: &calibration,
+        style: feel_style,
+    });
+    finish(args, &spec, result, columns, controller.name(), target)
 }
 
 /// Writes the CSV, metrics and plots of a finished run and prints the summary.
@@ -245,14 +229,14 @@ fn finish(
     result: steerfeel_sim::runner::RunResult,
     columns: CsvColumns,
     controller_name: &str,
-    feel_style: Style,
+    target: Option<FeelTarget<'_>>,
 ) -> Result<()> {
     let csv = trace_to_csv(&result.trace, columns);
     let json = result.metrics.to_json_pretty();
     atomic_write(&args.out, csv.as_bytes())
         .with_context(|| format!("cannot write {}", args.out.display()))?;
     if let Some(dir) = &args.plot {
-        write_plots(dir, spec, &result.trace, args.controller, feel_style)?;
+        write_run_plots(dir, spec, &result.trace, target)?;
     }
     if let Some(path) = &args.metrics {
         atomic_write(path, json.as_bytes())
@@ -267,47 +251,6 @@ fn finish(
         args.out.display()
     );
     println!("{json}");
-    Ok(())
-}
-
-/// Writes `feel.svg` and, with a feel target, `tracking.svg` into `dir`.
-fn write_plots(
-    dir: &std::path::Path,
-    spec: &RunSpec,
-    trace: &[steerfeel_sim::trace::Sample],
-    controller: ControllerArg,
-    style: Style,
-) -> Result<()> {
-    use crate::plots::{feel_diagram, feel_map_point, tracking_chart};
-    use steerfeel_report::ChartSize;
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let size = ChartSize::new(900, 600);
-    let speed = spec.scenario.nominal_speed_mps();
-    let name = &spec.scenario.name;
-    let (map, label) = match controller {
-        ControllerArg::Baseline => (None, "baseline".to_string()),
-        ControllerArg::Personalized => {
-            let cal = Calibration::for_vehicle(&core_vehicle_parameters(&spec.plant));
-            (
-                Some(feel_map_point(&cal, style, speed)),
-                format!("personalized, {}", style.name()),
-            )
-        }
-    };
-    let feel = feel_diagram(
-        &format!("Steering feel: {name} ({label})"),
-        trace,
-        spec.scenario.analysis_start_s,
-        map.as_ref(),
-    );
-    let path = dir.join("feel.svg");
-    atomic_write(&path, feel.to_svg(size)?.as_bytes())
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    if let Some(chart) = tracking_chart(&format!("Intensity tracking: {name} ({label})"), trace) {
-        let path = dir.join("tracking.svg");
-        atomic_write(&path, chart.to_svg(size)?.as_bytes())
-            .with_context(|| format!("cannot write {}", path.display()))?;
-    }
     Ok(())
 }
 

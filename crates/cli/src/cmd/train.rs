@@ -3,12 +3,15 @@
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
-use steerfeel_core::Style;
 use steerfeel_sim::io::atomic_write;
-use steerfeel_style::{train_from_dir, ProjectionSource, TrainOptions, TrainReport};
+use steerfeel_style::text::train_text;
+use steerfeel_style::{train_from_dir, ProjectionSource, TrainOptions};
 
 /// Shown at the end of `--help`.
-const EXAMPLES: &str = "Examples:\n  steerfeel population --drivers 40 --seed 1 --out pop\n  steerfeel train --logs pop --out model.json\n  steerfeel train --logs pop --out model.json --seed 7 --projection paper --report train.json";
+const EXAMPLES: &str = "Examples:
+  steerfeel population --drivers 40 --seed 1 --out pop
+  steerfeel train --logs pop --out model.json
+  steerfeel train --logs pop --out model.json --seed 7 --projection paper --report train.json";
 
 /// Arguments of `train`.
 ///
@@ -16,8 +19,6 @@ const EXAMPLES: &str = "Examples:\n  steerfeel population --drivers 40 --seed 1 
 /// screens outliers, min-max scales, projects to 3D, clusters with Fuzzy C-Means (c = 3, m = 2)
 /// and trains the 3-10-3 network on the membership degrees, holding out 20 events per cluster.
 /// The latent styles of truth.csv are only reported (FCM-vs-truth agreement), never trained on.
-///
-/// Examples: `EXAMPLES`, shown by `--help`.
 #[derive(Args)]
 #[command(verbatim_doc_comment, after_help = EXAMPLES)]
 pub struct TrainArgs {
@@ -98,107 +99,8 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     model.save(&args.out)?;
     super::recognize::emit(&format!(
         "{}trained in {elapsed_s:.1} s -> {}\n",
-        summary(&report),
+        train_text(&report),
         args.out.display()
     ))
 }
 
-fn pct(x: f64) -> String {
-    format!("{:.1} %", 100.0 * x)
-}
-
-fn confusion_lines(title: &str, m: &[[usize; 3]; 3], rows: &str, cols: &str) -> String {
-    let mut s = format!("{title} (rows {rows}, columns {cols}):\n");
-    s.push_str(&format!(
-        "  {:>14} {:>12} {:>12} {:>12}\n",
-        "", "aggressive", "normal", "conservative"
-    ));
-    for style in Style::ALL {
-        let r = m[style.index()];
-        s.push_str(&format!(
-            "  {:>14} {:>12} {:>12} {:>12}\n",
-            style.name(),
-            r[0],
-            r[1],
-            r[2]
-        ));
-    }
-    s
-}
-
-/// The human-readable summary `train` prints.
-fn summary(r: &TrainReport) -> String {
-    let mut s = String::new();
-    s.push_str(&format!(
-        "events: {} from {} drivers, {} kept after screening ({} removed)\n",
-        r.events_total, r.drivers, r.events_kept, r.events_removed
-    ));
-    s.push_str(&format!(
-        "projection: {}, retained variance of the 3 components: {}{}\n",
-        match r.projection {
-            ProjectionSource::Pca => "pca",
-            ProjectionSource::Paper => "paper",
-        },
-        pct(r.retained_variance_ratio),
-        if r.retained_at_least_95_percent {
-            ""
-        } else {
-            " (below the paper's 95 %)"
-        }
-    ));
-    let c = &r.cluster_sizes;
-    s.push_str(&format!(
-        "FCM clusters (c = 3, m = {}, {} iterations{}): aggressive {}, normal {}, conservative {}\n",
-        r.options.fuzzifier_m,
-        r.fcm_iterations,
-        if r.fcm_converged {
-            ""
-        } else {
-            ", not converged"
-        },
-        c.aggressive,
-        c.normal,
-        c.conservative
-    ));
-    if let Some(a) = r.fcm_agreement_with_truth {
-        s.push_str(&format!("FCM labels vs latent truth: {} of events", pct(a)));
-        if let Some(d) = r.fcm_driver_agreement_with_truth {
-            s.push_str(&format!(", {} of drivers (plurality label)", pct(d)));
-        }
-        s.push('\n');
-    }
-    if let Some(m) = &r.truth_vs_fcm_confusion {
-        s.push_str(&confusion_lines(
-            "truth vs FCM",
-            m,
-            "latent truth",
-            "FCM label",
-        ));
-    }
-    let h = &r.held_out_per_style;
-    s.push_str(&format!(
-        "network 3-10-3: {} training events, final loss {:.4}, training accuracy {}\n",
-        r.training_samples,
-        r.final_loss,
-        pct(r.training_accuracy)
-    ));
-    s.push_str(&format!(
-        "held-out accuracy vs FCM labels: {} on {} + {} + {} events\n",
-        pct(r.held_out_accuracy),
-        h.aggressive,
-        h.normal,
-        h.conservative
-    ));
-    s.push_str(&confusion_lines(
-        "held-out confusion",
-        &r.held_out_confusion,
-        "FCM label",
-        "network",
-    ));
-    s.push_str("hidden-size formula N = N_d / (alpha (N_in + N_out)):");
-    for row in &r.hidden_size_formula {
-        s.push_str(&format!(" a={}:{:.1}", row.alpha, row.hidden_neurons));
-    }
-    s.push('\n');
-    s
-}

@@ -6,19 +6,16 @@ use clap::{Args, Subcommand};
 use serde::Serialize;
 use steerfeel_sim::vehicle::VehicleParams;
 
+const EXAMPLES: &str = "Examples:
+  steerfeel vehicle info
+  steerfeel vehicle info --vehicle paper-as-printed --json
+  steerfeel vehicle info --vehicle my-car.toml";
+
 /// Vehicle subcommands.
 #[derive(Subcommand)]
 pub enum VehicleCommand {
     /// Print a vehicle's handling figures.
-    ///
-    /// Examples:
-    ///   steerfeel vehicle info
-    ///   steerfeel vehicle info --vehicle paper-as-printed --json
-    ///   steerfeel vehicle info --vehicle my-car.toml
-    #[command(
-        verbatim_doc_comment,
-        after_help = "Examples:\n  steerfeel vehicle info\n  steerfeel vehicle info --vehicle paper-as-printed --json\n  steerfeel vehicle info --vehicle my-car.toml"
-    )]
+    #[command(after_help = EXAMPLES)]
     Info(InfoArgs),
 }
 

@@ -7,16 +7,16 @@
 //! `index.html` last. Renames within one directory tree are atomic on POSIX file systems, so `DIR/index.html`
 //! exists only when the whole report beside it is in place.
 
-use anyhow::{anyhow, Context, Result};
 use serde::Serialize;
 use std::fs;
 use std::path::{Path, PathBuf};
 use steerfeel_report::{ensure_writable, Report};
 use steerfeel_sim::compare::CompareRow;
 
-use super::feel_runs::FeelRun;
-use super::summary::Summary;
-use super::StageTimes;
+use crate::feel_runs::FeelRun;
+use crate::{DemoError, StageTimes, Summary};
+
+type Result<T> = std::result::Result<T, DemoError>;
 
 /// Subdirectory of the plots.
 pub const PLOTS_DIR: &str = "plots";
@@ -37,12 +37,13 @@ fn remove_if_present(path: &Path) -> Result<()> {
     match r {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
-        Err(e) => Err(e).with_context(|| format!("cannot remove {}", path.display())),
+        Err(e) => Err(DemoError::io(format!("remove {}", path.display()), e)),
     }
 }
 
+/// Writes one file of the staging directory (the one place the demo writes a file's bytes).
 fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
-    fs::write(path, bytes).with_context(|| format!("cannot write {}", path.display()))
+    fs::write(path, bytes).map_err(|e| DemoError::io(format!("write {}", path.display()), e))
 }
 
 /// Measured wall-clock times (not deterministic, so not in `summary.json`).
@@ -68,9 +69,10 @@ impl Staging {
     /// Proves `out` writable (creating it), removes a stale `index.html` and leftovers of
     /// interrupted runs, and creates the staging directory.
     pub fn prepare(out: &Path) -> Result<Self> {
-        // The report error's text already names the OS reason; a fresh message keeps it once.
-        ensure_writable(out)
-            .map_err(|e| anyhow!("output directory {} is not usable: {e}", out.display()))?;
+        ensure_writable(out).map_err(|source| DemoError::Unusable {
+            path: out.to_path_buf(),
+            source,
+        })?;
         remove_if_present(&out.join("index.html"))?;
         if let Ok(entries) = fs::read_dir(out) {
             for e in entries.flatten() {
@@ -81,7 +83,7 @@ impl Staging {
         }
         let partial = out.join(format!(".partial-{}", std::process::id()));
         fs::create_dir_all(&partial)
-            .with_context(|| format!("cannot create {}", partial.display()))?;
+            .map_err(|e| DemoError::io(format!("create {}", partial.display()), e))?;
         Ok(Self {
             out: out.to_path_buf(),
             partial,
@@ -91,7 +93,10 @@ impl Staging {
     /// Writes the page, its plots and `summary.json` into the staging directory.
     pub fn write(&self, page: &Report, summary: &Summary) -> Result<()> {
         page.write(&self.partial)
-            .map_err(|e| anyhow!("cannot write the report in {}: {e}", self.partial.display()))?;
+            .map_err(|source| DemoError::Report {
+                dir: self.partial.clone(),
+                source,
+            })?;
         write_file(
             &self.partial.join("summary.json"),
             summary.to_json().as_bytes(),
@@ -121,7 +126,7 @@ impl Staging {
                 .map(|r| RunTiming {
                     style: r.key.style.name(),
                     kind: r.key.kind.name(),
-                    road: r.key.road.name,
+                    road: r.key.road.name(),
                     controller: r.key.controller.name(),
                     controller_steps: r.timing.steps,
                     controller_step_mean_us: r.timing.mean_us,
@@ -146,8 +151,9 @@ impl Staging {
         ] {
             let from = self.partial.join(name);
             let to = self.out.join(name);
-            fs::rename(&from, &to)
-                .with_context(|| format!("cannot move {} to {}", from.display(), to.display()))?;
+            fs::rename(&from, &to).map_err(|e| {
+                DemoError::io(format!("move {} to {}", from.display(), to.display()), e)
+            })?;
         }
         remove_if_present(&self.partial)
     }

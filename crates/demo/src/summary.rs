@@ -1,19 +1,18 @@
 //! `summary.json`: every number the demo measured, unit-suffixed keys (accuracies and ratios are
-//! fractions 0..1), deterministic for a seed (wall-clock times go to `timings.json` instead); and
-//! the short table printed on stdout.
+//! fractions 0..1), deterministic for a seed (wall-clock times go to `timings.json` instead).
 
 use serde::Serialize;
 use steerfeel_core::recognizer::N_STYLES;
-use steerfeel_core::Style;
 use steerfeel_sim::metrics::RunMetrics;
 use steerfeel_sim::population::DriverRun;
 use steerfeel_style::{PopulationRow, StyleCounts};
 
-use super::feel_runs::{pid_vs_mpc, Controller, FeelRun, StepStatus, TESTS};
-use super::population::simulated_s;
-use super::recognition::{Offline, Online};
-use super::tuning::MarginsTable;
-use super::DemoConfig;
+use steerfeel_sim::margin_sweep::{MarginsTable, Schedule};
+
+use crate::feel_runs::{pid_vs_mpc, Controller, FeelRun, StepStatus};
+use crate::population::simulated_s;
+use crate::recognition::{Offline, Online};
+use crate::DemoConfig;
 
 /// Version of the `summary.json` layout.
 pub const SUMMARY_FORMAT_VERSION: u32 = 1;
@@ -211,10 +210,6 @@ fn worst_nrmse(runs: &[FeelRun], controller: Controller) -> Option<f64> {
         })
 }
 
-fn min_of(it: impl Iterator<Item = f64>) -> f64 {
-    it.fold(f64::INFINITY, f64::min)
-}
-
 impl Summary {
     /// Collects every stage's numbers.
     pub fn new(
@@ -228,26 +223,13 @@ impl Summary {
         let r = &offline.report;
         let s = &online.score;
         let tuning = TuningSummary {
-            ours_min_gain_margin_db: min_of(
-                margins.rows.iter().map(|p| p.ours.min_gain_margin_db()),
-            ),
-            ours_min_phase_margin_deg: min_of(
-                margins.rows.iter().map(|p| p.ours.min_phase_margin_deg()),
-            ),
-            ours_meets_criteria: margins.rows.iter().all(|p| p.ours.meets_criteria()),
-            table2_min_gain_margin_db: min_of(
-                margins.rows.iter().map(|p| p.table2.min_gain_margin_db()),
-            ),
-            table2_min_phase_margin_deg: min_of(
-                margins.rows.iter().map(|p| p.table2.min_phase_margin_deg()),
-            ),
-            table2_meets_criteria: margins.rows.iter().all(|p| p.table2.meets_criteria()),
-            table2_failing_speeds_kph: margins
-                .rows
-                .iter()
-                .filter(|p| !p.table2.meets_criteria())
-                .map(|p| p.speed_kph)
-                .collect(),
+            ours_min_gain_margin_db: margins.min_gain_margin_db(Schedule::Ours),
+            ours_min_phase_margin_deg: margins.min_phase_margin_deg(Schedule::Ours),
+            ours_meets_criteria: margins.meets_criteria(Schedule::Ours),
+            table2_min_gain_margin_db: margins.min_gain_margin_db(Schedule::Table2),
+            table2_min_phase_margin_deg: margins.min_phase_margin_deg(Schedule::Table2),
+            table2_meets_criteria: margins.meets_criteria(Schedule::Table2),
+            table2_failing_speeds_kph: margins.failing_speeds_kph(Schedule::Table2),
             table: margins.clone(),
         };
         let mut drivers_new = StyleCounts::default();
@@ -306,7 +288,7 @@ impl Summary {
                 .iter()
                 .map(|f| RunRow {
                     style: f.key.style.name(),
-                    road: f.key.road.name,
+                    road: f.key.road.name(),
                     mu: f.key.road.mu,
                     controller: f.key.controller.name(),
                     speed_kph: f.speed_mps * 3.6,
@@ -321,7 +303,7 @@ impl Summary {
                     PidMpcSummary {
                         style: row.pid.key.style.name(),
                         kind: row.pid.key.kind.name(),
-                        road: row.pid.key.road.name,
+                        road: row.pid.key.road.name(),
                         pid_ay_tracking_rms_mps2: t(row.pid).map(|m| m.ay_tracking_rms_mps2),
                         mpc_ay_tracking_rms_mps2: t(row.mpc).map(|m| m.ay_tracking_rms_mps2),
                         pid_ay_tracking_nrmse: t(row.pid).and_then(|m| m.ay_tracking_nrmse),
@@ -337,105 +319,4 @@ impl Summary {
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).unwrap_or_else(|_| "{}".to_string())
     }
-}
-
-fn pct(x: f64) -> String {
-    if x.is_finite() {
-        format!("{:.1} %", 100.0 * x)
-    } else {
-        "n/a".to_string()
-    }
-}
-
-fn num(x: Option<f64>, decimals: usize) -> String {
-    match x {
-        Some(v) if v.is_finite() => format!("{v:.decimals$}"),
-        _ => "-".to_string(),
-    }
-}
-
-/// The short table printed on stdout: recognition, tracking per style and test on the dry road,
-/// and the margins.
-pub fn stdout_table(s: &Summary) -> String {
-    use std::fmt::Write;
-    let mut out = String::new();
-    let o = &s.offline;
-    let _ = writeln!(
-        out,
-        "recognition: {} events from {} drivers; offline held-out accuracy {} ({} samples); \
-         online {} vs FCM, {} vs truth ({} new drivers)",
-        o.events_total,
-        s.population.drivers,
-        pct(o.held_out_accuracy),
-        o.held_out_per_style.aggressive
-            + o.held_out_per_style.normal
-            + o.held_out_per_style.conservative,
-        pct(s.online.accuracy_vs_fcm),
-        pct(s.online.accuracy_vs_truth),
-        s.online.drivers
-    );
-    let _ = writeln!(
-        out,
-        "feel runs, dry road: intensity tracking NRMSE (PID, MPC); torsion-bar torque, Nm (baseline, PID; \
-         static: peak, dlc: max, on-center: at 0.1 g)"
-    );
-    let _ = writeln!(
-        out,
-        "  {:<13} {:<10} {:>8} {:>8} {:>10} {:>8}",
-        "style", "test", "PID", "MPC", "T base", "T PID"
-    );
-    for style in Style::ALL {
-        for kind in TESTS {
-            let find = |c: Controller| {
-                s.feel_runs.iter().find(|r| {
-                    r.style == style.name()
-                        && r.metrics.kind == kind.name()
-                        && r.road == "dry"
-                        && r.controller == c.name()
-                })
-            };
-            let nrmse =
-                |c| find(c).and_then(|r| r.metrics.tracking.and_then(|t| t.ay_tracking_nrmse));
-            let peak = |c| find(c).and_then(|r| peak_torque_nm(&r.metrics));
-            let _ = writeln!(
-                out,
-                "  {:<13} {:<10} {:>8} {:>8} {:>10} {:>8}",
-                style.name(),
-                kind.name(),
-                num(nrmse(Controller::Pid), 3),
-                num(nrmse(Controller::Mpc), 3),
-                num(peak(Controller::Baseline), 2),
-                num(peak(Controller::Pid), 2)
-            );
-        }
-    }
-    let t = &s.tuning;
-    let _ =
-        write!(
-        out,
-        "tuning 0-140 km/h: ours min GM {:.1} dB, min PM {:.1} deg ({}); Table 2 min GM {:.1} dB, \
-         min PM {:.1} deg ({})",
-        t.ours_min_gain_margin_db,
-        t.ours_min_phase_margin_deg,
-        if t.ours_meets_criteria { "meets 6 dB / 45 deg" } else { "misses 6 dB / 45 deg" },
-        t.table2_min_gain_margin_db,
-        t.table2_min_phase_margin_deg,
-        if t.table2_meets_criteria {
-            "meets".to_string()
-        } else {
-            format!("misses at {:?} km/h", t.table2_failing_speeds_kph)
-        }
-    );
-    out
-}
-
-/// The test's own peak torque metric, where it has one.
-pub fn peak_torque_nm(m: &RunMetrics) -> Option<f64> {
-    if let Some(s) = &m.static_steering {
-        return Some(s.peak_torque_nm);
-    }
-    if let Some(d) = &m.double_lane_change {
-        return Some(d.max_torque_nm);
-    }
-    m.on_center.as_ref().and_then(|o| o.torque_at_0p1g_nm)
 }

@@ -1,28 +1,26 @@
 //! Stage (a): a population of drivers (1:2:1 aggressive / normal / conservative) around the
 //! recognition course with the baseline controller, kept in memory, and its steering events.
 
-use anyhow::Result;
 use steerfeel_core::recognizer::SegmentationConfig;
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::population::{drive_population, DriverRun};
 use steerfeel_sim::trace::recognizer_inputs;
 use steerfeel_style::{segment_events, TrainingSample};
 
-use crate::cmd::population::progress_bar;
+use crate::{DemoError, Progress};
 
-/// Drives `count` drivers drawn with `seed` on `threads` threads, with a progress bar.
+/// Drives `count` drivers drawn with `seed` on `threads` threads, reporting each finished driver.
 pub fn drive(
     count: usize,
     seed: u64,
     plant: &PlantConfig,
     threads: usize,
     what: &str,
-) -> Result<Vec<DriverRun>> {
-    let bar = progress_bar(count, what);
-    let runs = drive_population(count, seed, plant, threads, &|done| {
-        bar.set_position(done as u64)
-    });
-    bar.finish_and_clear();
+    progress: &dyn Progress,
+) -> Result<Vec<DriverRun>, DemoError> {
+    progress.begin(what, count);
+    let runs = drive_population(count, seed, plant, threads, &|done| progress.advance(done));
+    progress.end();
     Ok(runs?)
 }
 

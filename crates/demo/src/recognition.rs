@@ -1,7 +1,6 @@
 //! Stages (b) and (c): the offline recognition model (screening, scaling, PCA, FCM, BPNN) from the
 //! training population's events, and the online recognizer, one-shot, on new drivers.
 
-use anyhow::Result;
 use steerfeel_core::recognizer::{N_COMPONENTS, N_STYLES};
 use steerfeel_core::Style;
 use steerfeel_sim::population::DriverRun;
@@ -11,7 +10,8 @@ use steerfeel_style::{
     TrainReport,
 };
 
-use super::population::training_samples;
+use crate::population::training_samples;
+use crate::DemoError;
 use steerfeel_sim::trace::recognizer_inputs;
 
 /// One kept training event as the report draws it.
@@ -47,7 +47,7 @@ pub fn train_options(seed: u64) -> TrainOptions {
 }
 
 /// Trains on every event of the training drivers.
-pub fn train_offline(runs: &[DriverRun], seed: u64) -> Result<Offline> {
+pub fn train_offline(runs: &[DriverRun], seed: u64) -> Result<Offline, DemoError> {
     let options = train_options(seed);
     let samples = training_samples(runs, &options.segmentation);
     let (model, mut report) = train(&samples, &options)?;

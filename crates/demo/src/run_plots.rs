@@ -1,11 +1,22 @@
-//! Charts of one closed-loop run, shared by `simulate --plot` and the demo report: the
-//! steering-feel diagram (torsion-bar torque against lateral acceleration, the style's map
-//! overlaid) and intensity tracking against its target (the paper's Figs. 9-11 (a) and (b)).
+//! Charts of one closed-loop run, as `steerfeel simulate --plot` writes them: the steering-feel
+//! diagram (torsion-bar torque against lateral acceleration, the style's map overlaid) and
+//! intensity tracking against its target (the paper's Figs. 9-11 (a) and (b)).
 
+use std::path::Path;
 use steerfeel_core::feel_map::{feel_point, map_of, torque_for_intensity, FeelPoint};
 use steerfeel_core::{Calibration, Style};
-use steerfeel_report::{Axis, Chart, NamedValues, Series, TimeSeriesChart, XyChart};
+use steerfeel_report::{Axis, Chart, ChartSize, NamedValues, Series, TimeSeriesChart, XyChart};
+use steerfeel_sim::io::atomic_write;
+use steerfeel_sim::runner::RunSpec;
 use steerfeel_sim::trace::Sample;
+
+use crate::DemoError;
+
+/// Size of the charts [`write_run_plots`] writes.
+pub const RUN_PLOT_SIZE: ChartSize = ChartSize {
+    width_px: 900,
+    height_px: 600,
+};
 
 /// The style's feel map at `speed_mps`.
 pub fn feel_map_point(calibration: &Calibration, style: Style, speed_mps: f64) -> FeelPoint {
@@ -77,4 +88,56 @@ pub fn tracking_chart(title: &str, trace: &[Sample]) -> Option<Chart> {
         NamedValues::new("Actual", &actual),
         NamedValues::new("Target", &target),
     )))
+}
+
+/// The feel controller a run used, for the target map of its plots.
+#[derive(Debug, Clone, Copy)]
+pub struct FeelTarget<'a> {
+    /// The calibration the controller ran.
+    pub calibration: &'a Calibration,
+    /// Its feel style.
+    pub style: Style,
+}
+
+fn write_svg(path: &Path, chart: &Chart) -> Result<(), DemoError> {
+    let svg = chart
+        .to_svg(RUN_PLOT_SIZE)
+        .map_err(|source| DemoError::Plot {
+            path: path.to_path_buf(),
+            source,
+        })?;
+    atomic_write(path, svg.as_bytes())
+        .map_err(|e| DemoError::io(format!("write {}", path.display()), e))
+}
+
+/// Writes `feel.svg` and, with a feel target, `tracking.svg` into `dir` (created); `target` is
+/// `None` for a controller without a feel map (the baseline).
+pub fn write_run_plots(
+    dir: &Path,
+    spec: &RunSpec,
+    trace: &[Sample],
+    target: Option<FeelTarget<'_>>,
+) -> Result<(), DemoError> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| DemoError::io(format!("create {}", dir.display()), e))?;
+    let speed = spec.scenario.nominal_speed_mps();
+    let name = &spec.scenario.name;
+    let (map, label) = match target {
+        None => (None, "baseline".to_string()),
+        Some(t) => (
+            Some(feel_map_point(t.calibration, t.style, speed)),
+            format!("personalized, {}", t.style.name()),
+        ),
+    };
+    let feel = feel_diagram(
+        &format!("Steering feel: {name} ({label})"),
+        trace,
+        spec.scenario.analysis_start_s,
+        map.as_ref(),
+    );
+    write_svg(&dir.join("feel.svg"), &feel)?;
+    if let Some(chart) = tracking_chart(&format!("Intensity tracking: {name} ({label})"), trace) {
+        write_svg(&dir.join("tracking.svg"), &chart)?;
+    }
+    Ok(())
 }

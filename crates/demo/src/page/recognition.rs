@@ -1,0 +1,160 @@
+//! The recognition section: PCA scatter, membership histograms, confusion matrices (paper
+//! Figs. 2-3) and the online table.
+
+use steerfeel_core::Style;
+use steerfeel_report::{
+    Axis, Cell, ConfusionChart, Figure, HistogramChart, NamedValues, Report,
+    Rgb, ScatterChart, Table,
+};
+
+use crate::recognition::{Offline, Online};
+use crate::Summary;
+use super::common::*;
+
+pub fn recognition_section(r: &mut Report, s: &Summary, offline: &Offline, online: &Online) {
+    let o = &s.offline;
+    let seg = steerfeel_core::recognizer::SegmentationConfig::default();
+    let sec = r.section("Driving-style recognition (paper §2, Figs. 2-3)");
+    sec.paragraph(format!(
+        "{} steering events (|steering-wheel angle| above {:.0} deg for at least {:.1} s) from {} \
+         drivers; screening kept {}. The three principal components keep {:.1} % of the scaled \
+         variance. FCM converged in {} iterations to clusters of {} aggressive, {} normal and {} \
+         conservative events, named by their centroid's intensity; {:.1} % of the kept events \
+         carry their driver's latent style.",
+        o.events_total,
+        seg.on_threshold_rad.to_degrees(),
+        seg.min_duration_s,
+        s.population.drivers,
+        o.events_kept,
+        100.0 * o.retained_variance_ratio,
+        o.fcm_iterations,
+        o.cluster_sizes.aggressive,
+        o.cluster_sizes.normal,
+        o.cluster_sizes.conservative,
+        100.0 * o.fcm_agreement_with_truth.unwrap_or(f64::NAN)
+    ));
+    let points: Vec<[f64; 3]> = offline.events.iter().map(|e| e.projected).collect();
+    let class_of: Vec<usize> = offline.events.iter().map(|e| e.label.index()).collect();
+    let colors: Vec<Rgb> = Style::ALL.iter().map(|&s| style_color(s)).collect();
+    for (id, dims, text) in [
+        ("pca-scatter-12", [0, 1], "first and second"),
+        ("pca-scatter-13", [0, 2], "first and third"),
+    ] {
+        if let Ok(chart) = ScatterChart::project_3d(
+            format!("Training events on PC{} and PC{}", dims[0] + 1, dims[1] + 1),
+            &points,
+            &class_of,
+            &STYLE_LABELS,
+            dims,
+            Axis::unitless(format!("PC{}", dims[0] + 1)),
+            Axis::unitless(format!("PC{}", dims[1] + 1)),
+        ) {
+            sec.figure(Figure::new(
+                id,
+                format!(
+                    "Every kept training event, scaled and projected on the {text} principal \
+                     components, coloured by its FCM cluster (the style named after the \
+                     cluster's intensity)."
+                ),
+                chart.with_colors(&colors),
+            ));
+        }
+    }
+    for style in Style::ALL {
+        let mut chart = HistogramChart::new(
+            format!("Membership in the {} cluster", style.name()),
+            Axis::unitless(format!("Membership degree in {}", style.name())),
+            (0.0, 1.0),
+            20,
+        );
+        for label in Style::ALL {
+            let values: Vec<f64> = offline
+                .events
+                .iter()
+                .filter(|e| e.label == label)
+                .map(|e| e.memberships[style.index()])
+                .collect();
+            chart.groups.push(
+                NamedValues::new(format!("FCM label {}", label.name()), &values)
+                    .with_color(style_color(label)),
+            );
+        }
+        sec.figure(Figure::new(
+            format!("membership-{}", style.name()),
+            format!(
+                "How strongly the training events belong to the {} cluster, grouped by the \
+                 cluster they were assigned to: a well separated cluster has its own events near 1 \
+                 and the others near 0.",
+                style.name()
+            ),
+            chart,
+        ));
+    }
+    sec.figure(Figure::new(
+        "confusion-offline",
+        format!(
+            "Offline check (paper Fig. 2): the held-out events' FCM labels (rows) against the \
+             network's output (columns); accuracy {:.1} %.",
+            100.0 * o.held_out_accuracy
+        ),
+        ConfusionChart::new(
+            "Offline: held-out events",
+            &STYLE_LABELS,
+            matrix(&o.held_out_confusion),
+        )
+        .with_axis_titles("FCM label", "Network"),
+    ));
+    sec.figure(Figure::new(
+        "confusion-online",
+        format!(
+            "Online check (paper Fig. 3): each new driver's FCM label of the event the one-shot \
+             recognizer used (rows) against the recognized style (columns); accuracy {:.1} %.",
+            100.0 * online.score.accuracy_vs_fcm
+        ),
+        ConfusionChart::new(
+            "Online: new drivers vs FCM",
+            &STYLE_LABELS,
+            matrix(&online.confusion_vs_fcm),
+        )
+        .with_axis_titles("FCM label", "Recognized"),
+    ));
+    sec.figure(Figure::new(
+        "confusion-online-truth",
+        format!(
+            "Online against ground truth, which the paper could not know: each new driver's latent \
+             style (rows) against the recognized style (columns); accuracy {:.1} %.",
+            100.0 * online.score.accuracy_vs_truth
+        ),
+        ConfusionChart::new(
+            "Online: new drivers vs truth",
+            &STYLE_LABELS,
+            matrix(&online.score.confusion_vs_truth),
+        )
+        .with_axis_titles("Latent style", "Recognized"),
+    ));
+    let mut t = Table::new([
+        "driver",
+        "latent style",
+        "FCM label",
+        "recognized",
+        "P(aggressive)",
+        "P(normal)",
+        "P(conservative)",
+    ])
+    .with_caption(
+        "Online recognition of each new driver (one-shot: the first steering event decides).",
+    );
+    let name = |s: Option<Style>| Cell::text(s.map_or("none", Style::name));
+    for row in &online.score.rows {
+        t.push_row(vec![
+            Cell::text(&row.driver),
+            name(row.truth_style),
+            name(row.fcm_style),
+            name(row.recognized_style),
+            Cell::number(row.probabilities.aggressive, 3),
+            Cell::number(row.probabilities.normal, 3),
+            Cell::number(row.probabilities.conservative, 3),
+        ]);
+    }
+    sec.table(t);
+}
