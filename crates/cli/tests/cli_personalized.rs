@@ -4,6 +4,10 @@
 mod common;
 
 use common::{steerfeel, tmp_dir};
+use steerfeel_core::Style;
+use steerfeel_demo::run_plots::{write_run_plots, FeelTarget};
+use steerfeel_sim::controller::PersonalizedController;
+use steerfeel_sim::scenario::ScenarioKind;
 
 #[test]
 fn personalized_run_logs_feel_signals_metrics_and_plots() {
@@ -110,9 +114,18 @@ fn a_calibration_file_drives_the_controller_and_a_bad_one_is_refused() {
     // The file holding the vehicle's own calibration gives the very same run.
     let a = dir.join("a.csv");
     let b = dir.join("b.csv");
-    assert!(run(&[], &a).status.success());
+    let plots_a = dir.join("plots-a");
+    let o = run(&["--plot", plots_a.to_str().unwrap()], &a);
+    assert!(o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("calibration: default for vehicle `paper`"),
+        "{err}"
+    );
     let o = run(&["--calibration", good.to_str().unwrap()], &b);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains(&format!("calibration: {}", good.display())), "{err}");
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
     // A lighter normal map changes the run.
     let mut light = cal;
@@ -122,10 +135,43 @@ fn a_calibration_file_drives_the_controller_and_a_bad_one_is_refused() {
     let lighter = dir.join("light.toml");
     std::fs::write(&lighter, toml::to_string(&light).unwrap()).unwrap();
     let c = dir.join("c.csv");
-    assert!(run(&["--calibration", lighter.to_str().unwrap()], &c)
-        .status
-        .success());
+    let plots_c = dir.join("plots-c");
+    let light_args = [
+        "--calibration",
+        lighter.to_str().unwrap(),
+        "--plot",
+        plots_c.to_str().unwrap(),
+    ];
+    assert!(run(&light_args, &c).status.success());
     assert_ne!(std::fs::read(&a).unwrap(), std::fs::read(&c).unwrap());
+    // The plot's target map is the calibration the run used, not the vehicle's default: the same
+    // run in process, drawn with the file's calibration, is the CLI's plot byte for byte.
+    let feel = |d: &std::path::Path| std::fs::read(d.join("feel.svg")).unwrap();
+    let style = steerfeel_sim::driver::style_params::StyleParams::typical(Style::Normal);
+    let ctx = steerfeel_sim::runner::driver_context(&plant.vehicle);
+    let scenario =
+        steerfeel_sim::scenario::standard_scenario(ScenarioKind::Return, &ctx, &style, None)
+            .unwrap();
+    let spec = steerfeel_sim::runner::RunSpec {
+        scenario,
+        plant: plant.clone(),
+        style,
+        seed: 1,
+        log_rate_hz: 100.0,
+    };
+    let mut ctrl = PersonalizedController::new(&light, Style::Normal).unwrap();
+    let trace = steerfeel_sim::runner::run_scenario(&spec, &mut ctrl)
+        .unwrap()
+        .trace;
+    for (calibration, same) in [(&light, true), (&cal, false)] {
+        let d = dir.join(format!("plots-in-process-{same}"));
+        let target = FeelTarget {
+            calibration,
+            style: Style::Normal,
+        };
+        write_run_plots(&d, &spec, &trace, Some(target)).unwrap();
+        assert_eq!(feel(&d) == feel(&plots_c), same);
+    }
     // A negative gradient is named, and nothing is written.
     let mut bad = cal;
     bad.feel.normal.gradient_nm_per_mps2[3] = -1.0;

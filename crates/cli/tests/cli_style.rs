@@ -83,6 +83,8 @@ fn train_and_recognize_a_simulated_population() {
         .sum();
     assert_eq!(sizes, r["events_kept"].as_u64().unwrap());
     assert_eq!(r["hidden_size_formula"].as_array().unwrap().len(), 9);
+    // regression guard: bar is the paper's 100 % held-out accuracy (Fig. 2), on about 300 events
+    // in crates/style/tests/e2e_sim.rs; these 16 drivers measured 96.5 %.
     assert!(r["held_out_accuracy"].as_f64().unwrap() >= 0.9);
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&model).unwrap()).unwrap();
@@ -146,6 +148,8 @@ fn train_and_recognize_a_simulated_population() {
         "continuous",
         "--json",
     ]));
+    // regression guard: continuous mode uses every event of the drive, not just the first;
+    // measured 11 events on this log.
     assert!(v["events_used"].as_u64().unwrap() >= 9);
     let o = steerfeel(&["recognize", "--model", s(&model), "--log", s(&log)]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -174,6 +178,8 @@ fn train_and_recognize_a_simulated_population() {
         assert_eq!(row["truth_style"], cells.next().unwrap());
         assert_eq!(row["log"], cells.next().unwrap());
     }
+    // regression guard: bar is the paper's 95 % online accuracy against FCM labels (Fig. 3);
+    // measured 87.5 % on these 16 training drivers.
     assert!(v["accuracy_vs_fcm"].as_f64().unwrap() >= 0.85, "{v}");
 
     // The real log through its column map: |angle| stays below the threshold, so the plain
@@ -315,6 +321,13 @@ fn bad_logs_and_models(d: &Path, model: &Path, good_log: &Path) {
     ]);
     fails_with(&o, &["b.csv:11", "`abc`"]);
     assert!(!out.exists() && !rep.exists());
+
+    // A population directory that does not exist: the path and the OS reason, each once.
+    let missing = d.join("no-such-population");
+    let o = steerfeel(&["train", "--logs", s(&missing), "--out", s(&out)]);
+    fails_with(&o, &["no-such-population"]);
+    let e = stderr(&o);
+    assert_eq!(e.matches("os error").count(), 1, "{e}");
     let leftovers: Vec<_> = std::fs::read_dir(d)
         .unwrap()
         .filter_map(|e| e.ok())

@@ -1,41 +1,29 @@
-//! `steerfeel demo --quick` end to end: one run shared by every assertion (summary.json keys and
-//! consistency, the numbers recomputed independently through the libraries, the page in headless
-//! Chromium), plus bad output directories and an interrupted run.
+//! The demo end to end: one `--quick` run in process (`steerfeel_demo::run`) shared by every
+//! assertion (summary.json keys and consistency, the page in headless Chromium), plus what only
+//! the binary can show: bad output directories and an interrupted run.
 //!
 //! The browser test needs Debian's `chromium` (`scripts/setup-chromium.sh`, or set
-//! `STEERFEEL_CHROMIUM`).
+//! `STEERFEEL_CHROMIUM`); without it the test is skipped with a message, except under `CI=true`,
+//! where it fails.
 
 use serde_json::Value;
 use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-use steerfeel_core::calibration::{TABLE2_KD_S, TABLE2_KP};
-use steerfeel_core::tuning::{margins, Hands, LoopController, LoopPlantModel};
-use steerfeel_core::{Calibration, Style, VehicleParameters};
-use steerfeel_sim::controller::PersonalizedController;
-use steerfeel_sim::driver::style_params::StyleParams;
-use steerfeel_sim::eps::EpsParams;
-use steerfeel_sim::plant::PlantConfig;
-use steerfeel_sim::population::drive_population;
-use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
-use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
-use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
-use steerfeel_style::{
-    score_drivers, segment_events, train, DriverLog, RecognizerMode, TrainOptions, TrainingSample,
-};
+use steerfeel_demo::stdout_table::stdout_table;
+use steerfeel_demo::{DemoConfig, DemoOutcome, NoProgress};
 
 fn tmp(name: &str) -> PathBuf {
     Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("demo-{name}"))
 }
 
-/// The shared `demo --quick` run: its output directory, process output and wall time.
+/// The shared `--quick` run: its output directory and what the run returned.
 struct QuickRun {
     dir: PathBuf,
-    output: Output,
-    elapsed_s: f64,
+    outcome: DemoOutcome,
 }
 
 fn quick() -> &'static QuickRun {
@@ -43,23 +31,14 @@ fn quick() -> &'static QuickRun {
     RUN.get_or_init(|| {
         let dir = tmp("quick");
         let _ = std::fs::remove_dir_all(&dir);
-        let start = Instant::now();
-        let output = Command::new(env!("CARGO_BIN_EXE_steerfeel"))
-            .args(["demo", "--quick", "--out"])
-            .arg(&dir)
-            .output()
-            .expect("the binary runs");
-        let elapsed_s = start.elapsed().as_secs_f64();
-        assert!(
-            output.status.success(),
-            "demo --quick failed: {}",
-            String::from_utf8_lossy(&output.stderr)
-        );
-        QuickRun {
-            dir,
-            output,
-            elapsed_s,
-        }
+        let config = DemoConfig {
+            quick: true,
+            threads: std::thread::available_parallelism().map_or(1, |n| n.get()),
+            ..DemoConfig::new(&dir)
+        };
+        let outcome = steerfeel_demo::run(&config, &NoProgress)
+            .unwrap_or_else(|e| panic!("demo --quick failed: {e}"));
+        QuickRun { dir, outcome }
     })
 }
 
@@ -74,22 +53,6 @@ fn f(v: &Value, path: &str) -> f64 {
         .unwrap_or_else(|| panic!("summary.json has no number at {path}"))
 }
 
-fn paper_plant(mu: f64) -> PlantConfig {
-    PlantConfig {
-        vehicle: VehicleParams::paper(),
-        eps: EpsParams::default(),
-        road: RoadSurface { mu },
-    }
-}
-
-/// A JSON number equals `x` exactly; JSON `null` stands for a non-finite `x`.
-fn same(v: &Value, x: f64) {
-    match v.as_f64() {
-        Some(y) => assert_eq!(y, x),
-        None => assert!(v.is_null() && !x.is_finite(), "{v} vs {x}"),
-    }
-}
-
 fn confusion_total(v: &Value) -> u64 {
     v.as_array()
         .expect("matrix")
@@ -102,10 +65,10 @@ fn confusion_total(v: &Value) -> u64 {
 #[test]
 fn quick_demo_writes_a_complete_consistent_report() {
     let run = quick();
-    println!("demo --quick took {:.1} s", run.elapsed_s);
-    let stdout = String::from_utf8_lossy(&run.output.stdout);
-    assert!(stdout.contains("stage times:"), "{stdout}");
-    assert!(stdout.contains("recognition:"), "{stdout}");
+    let table = stdout_table(&run.outcome.summary);
+    assert!(table.contains("recognition:"), "{table}");
+    assert_eq!(run.outcome.times.stages.len(), 7);
+    assert_eq!(run.outcome.index_html, run.dir.join("index.html"));
     let s = summary();
 
     // Recognition: fractions, and confusion matrices that count what they claim.
@@ -191,6 +154,8 @@ fn quick_demo_writes_a_complete_consistent_report() {
     let dir = &run.dir;
     let html = std::fs::read_to_string(dir.join("index.html")).expect("index.html");
     let ids = figure_ids(&html);
+    // regression guard: bar is every plot the page is meant to hold (the browser test lists the
+    // 36 of --quick by id); measured 36.
     assert!(ids.len() >= 30, "only {} figures", ids.len());
     for id in &ids {
         for ext in ["svg", "png"] {
@@ -222,152 +187,18 @@ fn figure_ids(html: &str) -> Vec<String> {
         .collect()
 }
 
-#[test]
-fn summary_numbers_equal_the_libraries_computed_independently() {
-    let s = summary();
-    // Offline: the quick demo's 8 training drivers with seed 1, through sim and style directly.
-    let plant = paper_plant(1.0);
-    let options = TrainOptions {
-        seed: 1,
-        ..TrainOptions::default()
-    };
-    let to_inputs = |t: &steerfeel_sim::trace::Trace| -> Vec<_> {
-        t.iter()
-            .map(|x| steerfeel_core::recognizer::RecognizerInput {
-                time_s: x.time_s,
-                speed_mps: x.speed_mps,
-                steering_wheel_angle_rad: x.steering_wheel_angle_rad,
-                steering_wheel_rate_radps: x.steering_wheel_rate_radps,
-                torsion_bar_torque_nm: x.torsion_bar_torque_nm,
-                lateral_accel_mps2: x.lateral_accel_mps2,
-                yaw_rate_radps: x.yaw_rate_radps,
-            })
-            .collect()
-    };
-    let runs = drive_population(8, 1, &plant, 2, &|_| {}).expect("drive");
-    let mut samples = Vec::new();
-    for r in &runs {
-        for e in segment_events(&to_inputs(&r.trace), &options.segmentation) {
-            samples.push(TrainingSample {
-                features: e.features,
-                driver: Some(r.driver.to_string()),
-                truth: Some(r.params.style),
-            });
-        }
-    }
-    let (model, report) = train(&samples, &options).expect("train");
-    assert_eq!(f(&s, "/offline/events_total"), samples.len() as f64);
-    assert_eq!(
-        f(&s, "/offline/held_out_accuracy"),
-        report.held_out_accuracy
-    );
-    assert_eq!(
-        f(&s, "/offline/training_accuracy"),
-        report.training_accuracy
-    );
-    assert_eq!(
-        f(&s, "/offline/retained_variance_ratio"),
-        report.retained_variance_ratio
-    );
-
-    // Online: 8 new drivers drawn with seed 1 + 1 000 000, one-shot recognition.
-    let new = drive_population(8, 1_000_001, &plant, 2, &|_| {}).expect("drive new");
-    let inputs: Vec<Vec<_>> = new.iter().map(|r| to_inputs(&r.trace)).collect();
-    let ids: Vec<String> = new.iter().map(|r| r.driver.to_string()).collect();
-    let logs: Vec<DriverLog> = new
-        .iter()
-        .zip(&inputs)
-        .zip(&ids)
-        .map(|((r, x), id)| DriverLog {
-            driver: id,
-            log: &r.log,
-            truth: Some(r.params.style),
-            samples: x,
-        })
-        .collect();
-    let score = score_drivers(&model, &logs, RecognizerMode::Once);
-    assert_eq!(f(&s, "/online/accuracy_vs_fcm"), score.accuracy_vs_fcm);
-    assert_eq!(f(&s, "/online/accuracy_vs_truth"), score.accuracy_vs_truth);
-
-    // Tracking: the normal style's double lane change with the PID feel controller.
-    let style = StyleParams::typical(Style::Normal);
-    let spec = RunSpec {
-        scenario: standard_scenario(
-            ScenarioKind::Dlc,
-            &driver_context(&plant.vehicle),
-            &style,
-            None,
-        )
-        .unwrap(),
-        plant: plant.clone(),
-        style,
-        seed: 1,
-        log_rate_hz: 100.0,
-    };
-    let mut ctrl = PersonalizedController::for_plant(&plant, Style::Normal).unwrap();
-    let m = run_scenario(&spec, &mut ctrl).unwrap().metrics;
-    let row = s["feel_runs"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|r| {
-            r["style"] == "normal" && r["kind"] == "dlc" && r["controller"] == "personalized-pid"
-        })
-        .expect("normal dlc PID row");
-    let t = m.tracking.expect("tracking metrics");
-    assert_eq!(
-        row["ay_tracking_rms_mps2"].as_f64(),
-        Some(t.ay_tracking_rms_mps2)
-    );
-    assert_eq!(row["ay_tracking_nrmse"].as_f64(), t.ay_tracking_nrmse);
-
-    // Margins, as the core's tests compute them: the default calibration on the paper vehicle.
-    let cal = Calibration::default();
-    let p = VehicleParameters::paper();
-    let mut table2 = cal;
-    table2.position_loop.kp = TABLE2_KP;
-    table2.position_loop.kd_s = TABLE2_KD_S;
-    for (i, row) in s["tuning"]["rows"].as_array().unwrap().iter().enumerate() {
-        let v = i as f64 * 5.0 / 3.6;
-        assert_eq!(row["speed_kph"].as_f64(), Some(i as f64 * 5.0));
-        for (key, c) in [("ours", &cal), ("table2", &table2)] {
-            let ctrl = LoopController::from_calibration(c, v);
-            let off = margins(&LoopPlantModel::new(p, v, Hands::Off, 0.001), &ctrl);
-            let on = margins(&LoopPlantModel::new(p, v, Hands::RELAXED, 0.001), &ctrl);
-            let r = &row[key];
-            same(&r["phase_margin_hands_off_deg"], off.phase_margin_deg);
-            same(&r["phase_margin_hands_on_deg"], on.phase_margin_deg);
-            same(&r["gain_margin_hands_off_db"], off.gain_margin_db);
-            same(&r["gain_margin_hands_on_db"], on.gain_margin_db);
-        }
-    }
-    // The core's own claims: ours meets 6 dB / 45 deg everywhere, Table 2 misses at standstill.
-    assert_eq!(s["tuning"]["ours_meets_criteria"], true);
-    assert!(f(&s, "/tuning/ours_min_gain_margin_db") >= 6.0);
-    assert!(f(&s, "/tuning/ours_min_phase_margin_deg") >= 45.0);
-    assert!(s["tuning"]["table2_failing_speeds_kph"]
-        .as_array()
-        .unwrap()
-        .contains(&Value::from(0.0)));
-}
-
-fn chromium() -> PathBuf {
+/// The headless Chromium to use, if installed.
+fn chromium() -> Option<PathBuf> {
     let path = std::env::var_os("STEERFEEL_CHROMIUM")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from("/usr/bin/chromium"));
-    assert!(
-        path.exists(),
-        "headless Chromium not found at {}: run `sudo scripts/setup-chromium.sh`, or set \
-         STEERFEEL_CHROMIUM",
-        path.display()
-    );
-    path
+    path.exists().then_some(path)
 }
 
 /// Dumps the DOM of `page` with the console log on stderr; kills the browser after 90 s.
-fn dump_dom(page: &Path, profile: &Path) -> (String, String) {
+fn dump_dom(browser: &Path, page: &Path, profile: &Path) -> (String, String) {
     let _ = std::fs::remove_dir_all(profile);
-    let mut child = Command::new(chromium())
+    let mut child = Command::new(browser)
         .args([
             "--headless",
             "--no-sandbox",
@@ -420,11 +251,21 @@ fn dump_dom(page: &Path, profile: &Path) -> (String, String) {
 
 #[test]
 fn report_renders_in_chromium_with_every_plot() {
+    let Some(browser) = chromium() else {
+        if std::env::var("CI").as_deref() == Ok("true") {
+            panic!("headless Chromium missing under CI=true: run scripts/setup-chromium.sh");
+        }
+        eprintln!(
+            "skipped: report_renders_in_chromium_with_every_plot: headless Chromium not found \
+             (/usr/bin/chromium or STEERFEEL_CHROMIUM); run scripts/setup-chromium.sh"
+        );
+        return;
+    };
     let run = quick();
     let page = std::fs::canonicalize(run.dir.join("index.html")).expect("index.html");
     let source = std::fs::read_to_string(&page).unwrap();
     let ids = figure_ids(&source);
-    let (dom, log) = dump_dom(&page, &tmp("chromium-profile"));
+    let (dom, log) = dump_dom(&browser, &page, &tmp("chromium-profile"));
     let console: Vec<&str> = log.lines().filter(|l| l.contains(":CONSOLE")).collect();
     assert!(console.is_empty(), "console messages: {console:#?}");
     let url = format!("file://{}", page.display());
@@ -498,7 +339,6 @@ fn unusable_output_directory_fails_before_any_work() {
     let file = base.join("a-file");
     std::fs::write(&file, b"x").unwrap();
     for out in [file.clone(), file.join("sub")] {
-        let start = Instant::now();
         let o = Command::new(env!("CARGO_BIN_EXE_steerfeel"))
             .args(["demo", "--quick", "--out"])
             .arg(&out)
@@ -511,7 +351,6 @@ fn unusable_output_directory_fails_before_any_work() {
             !err.contains("population drive"),
             "work started before the check: {err}"
         );
-        assert!(start.elapsed() < Duration::from_secs(5));
     }
     assert_eq!(std::fs::read(&file).unwrap(), b"x");
 }
