@@ -125,7 +125,10 @@ fn a_calibration_file_drives_the_controller_and_a_bad_one_is_refused() {
     let o = run(&["--calibration", good.to_str().unwrap()], &b);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains(&format!("calibration: {}", good.display())), "{err}");
+    assert!(
+        err.contains(&format!("calibration: {}", good.display())),
+        "{err}"
+    );
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
     // A lighter normal map changes the run.
     let mut light = cal;

@@ -214,13 +214,13 @@ pub fn run_one(key: &RunKey, seed: u64) -> Result<FeelRun, BoxedError> {
 }
 
 /// The run of a key, if it was in the plan.
-pub fn find<'a>(
-    runs: &'a [FeelRun],
+pub fn find(
+    runs: &[FeelRun],
     style: Style,
     kind: ScenarioKind,
     road: RoadSurface,
     controller: Controller,
-) -> Option<&'a FeelRun> {
+) -> Option<&FeelRun> {
     runs.iter().find(|r| {
         r.key.style == style
             && r.key.kind == kind

@@ -69,7 +69,12 @@ pub fn compare_rows(
         for kind in COMPARE_SCENARIOS {
             for tracker in Tracker::ALL {
                 let (row, _) = compare_one(plant, style, kind, tracker).map_err(|e| {
-                    let run = format!("compare {} {} {}", style.name(), kind.name(), tracker.name());
+                    let run = format!(
+                        "compare {} {} {}",
+                        style.name(),
+                        kind.name(),
+                        tracker.name()
+                    );
                     DemoError::run(run, e)
                 })?;
                 rows.push(row);

@@ -3,10 +3,10 @@
 //! cost of each step, measured inside the runs.
 
 use anyhow::{bail, Context, Result};
-use steerfeel_demo::run_pool::compare_rows;
 use clap::Args;
 use std::path::PathBuf;
 use steerfeel_core::Style;
+use steerfeel_demo::run_pool::compare_rows;
 use steerfeel_sim::compare::{ratios, CompareRow};
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::io::atomic_write;

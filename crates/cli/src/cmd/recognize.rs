@@ -90,4 +90,3 @@ pub fn emit(text: &str) -> Result<()> {
 fn to_json<T: serde::Serialize>(value: &T) -> Result<String> {
     serde_json::to_string_pretty(value).context("serializing the result")
 }
-

@@ -103,4 +103,3 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         args.out.display()
     ))
 }
-

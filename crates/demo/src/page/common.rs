@@ -2,13 +2,9 @@
 //! test names, trace decimation and table cells.
 
 use steerfeel_core::Style;
-use steerfeel_report::{
-    Cell,
-    Rgb,
-};
+use steerfeel_report::{Cell, Rgb};
 use steerfeel_sim::scenario::ScenarioKind;
 use steerfeel_sim::trace::Sample;
-
 
 /// Colour of a style, the same in every chart.
 pub fn style_color(style: Style) -> Rgb {

@@ -2,16 +2,17 @@
 //! (paper Figs. 9-11).
 
 use steerfeel_core::Style;
-use steerfeel_report::{
-    Axis, Figure, NamedValues, Report, Series, TimeSeriesChart, XyChart,
-};
+use steerfeel_report::{Axis, Figure, NamedValues, Report, Series, TimeSeriesChart, XyChart};
 use steerfeel_sim::scenario::ScenarioKind;
 use steerfeel_sim::vehicle::RoadSurface;
 
-use steerfeel_core::feel_map::{feel_point, intensity_for_torque, map_of, torque_for_intensity};
-use super::common::*;
+use super::common::{
+    column, decimate, intensity, paper_figure, style_color, test_title, BASELINE_COLOR,
+};
 use crate::feel_runs::{find, Controller, FeelRun};
+use steerfeel_core::feel_map::{feel_point, intensity_for_torque, map_of, torque_for_intensity};
 
+/// The feel maps of the three styles at a low and a high speed.
 pub fn feel_map_section(r: &mut Report) {
     let feel = steerfeel_sim::margin_sweep::our_calibration(&crate::plant(RoadSurface::DRY)).feel;
     let sec = r.section("Feel maps (paper Fig. 5)");
@@ -69,6 +70,7 @@ fn target_curve(style: Style, speed_mps: f64, max_mps2: f64) -> (Vec<f64>, Vec<f
     (a, t)
 }
 
+/// Each style's feel diagram and intensity tracking per test on the dry road.
 pub fn feel_sections(r: &mut Report, runs: &[FeelRun]) {
     for style in [Style::Normal, Style::Aggressive, Style::Conservative] {
         let sec = r.section(format!(
@@ -113,7 +115,8 @@ pub fn feel_sections(r: &mut Report, runs: &[FeelRun]) {
                     .with_color(style_color(style)),
             );
             if kind != ScenarioKind::Static {
-                if let Some(base) = find(runs, style, kind, RoadSurface::DRY, Controller::Baseline) {
+                if let Some(base) = find(runs, style, kind, RoadSurface::DRY, Controller::Baseline)
+                {
                     let b = decimate(&base.trace);
                     chart = chart.with_series(
                         Series::line(

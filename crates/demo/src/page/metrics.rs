@@ -1,10 +1,8 @@
 //! Every metric of every feel run against the baseline.
 
-use steerfeel_report::{
-    Cell, Report, Table,
-};
+use steerfeel_report::{Cell, Report, Table};
 
-use super::common::*;
+use super::common::opt_cell;
 use crate::feel_runs::{find, Controller, FeelRun};
 
 /// The numeric metrics of a run, as (key, value) in the JSON's order.
@@ -31,6 +29,7 @@ fn numeric_metrics(run: &FeelRun) -> Vec<(String, Option<f64>)> {
     out
 }
 
+/// The table of every metric of every feel run against the baseline.
 pub fn metrics_section(r: &mut Report, runs: &[FeelRun]) {
     let sec = r.section("Every metric against the baseline");
     sec.paragraph(

@@ -2,16 +2,15 @@
 //! table.
 
 use steerfeel_core::Style;
-use steerfeel_report::{
-    Axis, Cell, Figure, Report, Series, Table, XyChart,
-};
+use steerfeel_report::{Axis, Cell, Figure, Report, Series, Table, XyChart};
 use steerfeel_sim::scenario::ScenarioKind;
 use steerfeel_sim::vehicle::RoadSurface;
 
-use steerfeel_sim::compare::{CompareRow, Tracker as CompareTracker};
-use super::common::*;
+use super::common::{column, decimate, opt_cell, style_color, test_title, MPC_COLOR};
 use crate::feel_runs::{find, Controller, FeelRun};
+use steerfeel_sim::compare::{CompareRow, Tracker as CompareTracker};
 
+/// PID against MPC: the aggressive style's traces and the compare table.
 pub fn mpc_section(r: &mut Report, runs: &[FeelRun], compare: &[CompareRow]) {
     let sec = r.section("PID against MPC (paper Fig. 12)");
     sec.paragraph(

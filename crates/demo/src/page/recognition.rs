@@ -3,14 +3,15 @@
 
 use steerfeel_core::Style;
 use steerfeel_report::{
-    Axis, Cell, ConfusionChart, Figure, HistogramChart, NamedValues, Report,
-    Rgb, ScatterChart, Table,
+    Axis, Cell, ConfusionChart, Figure, HistogramChart, NamedValues, Report, Rgb, ScatterChart,
+    Table,
 };
 
+use super::common::{matrix, style_color, STYLE_LABELS};
 use crate::recognition::{Offline, Online};
 use crate::Summary;
-use super::common::*;
 
+/// The recognition section.
 pub fn recognition_section(r: &mut Report, s: &Summary, offline: &Offline, online: &Online) {
     let o = &s.offline;
     let seg = steerfeel_core::recognizer::SegmentationConfig::default();

@@ -1,15 +1,14 @@
 //! The return-to-center section: steering-wheel angle after release, per road.
 
 use steerfeel_core::Style;
-use steerfeel_report::{
-    Axis, Figure, Report, Series, XyChart,
-};
+use steerfeel_report::{Axis, Figure, Report, Series, XyChart};
 use steerfeel_sim::scenario::ScenarioKind;
 
-use crate::DemoConfig;
-use super::common::*;
+use super::common::{column, decimate, style_color, BASELINE_COLOR};
 use crate::feel_runs::{find, Controller, FeelRun};
+use crate::DemoConfig;
 
+/// Steering-wheel angle after release on each road.
 pub fn return_section(r: &mut Report, config: &DemoConfig, runs: &[FeelRun]) {
     let sec = r.section("Return to center");
     sec.paragraph(
@@ -25,13 +24,7 @@ pub fn return_section(r: &mut Report, config: &DemoConfig, runs: &[FeelRun]) {
         );
         let mut any = false;
         for style in Style::ALL {
-            if let Some(run) = find(
-                runs,
-                style,
-                ScenarioKind::Return,
-                road,
-                Controller::Pid,
-            ) {
+            if let Some(run) = find(runs, style, ScenarioKind::Return, road, Controller::Pid) {
                 let tr = decimate(&run.trace);
                 chart = chart.with_series(
                     Series::line(

@@ -1,15 +1,15 @@
 //! Gains and margins of the position loop against the paper's Table 2.
 
 use steerfeel_report::{
-    Axis, Cell, Figure, GainScheduleChart, Report,
-    Rgb, Series, Table, XyChart,
+    Axis, Cell, Figure, GainScheduleChart, Report, Rgb, Series, Table, XyChart,
 };
 
+use super::common::TABLE2_COLOR;
+use crate::Summary;
 use steerfeel_core::calibration::{SCHEDULE_SPEEDS_MPS, TABLE2_KD_S, TABLE2_KP};
 use steerfeel_sim::margin_sweep::{MarginsTable, MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG};
-use crate::Summary;
-use super::common::*;
 
+/// Gain schedules, margins against speed, and the table at Table 2's speeds.
 pub fn tuning_section(r: &mut Report, s: &Summary, margins: &MarginsTable) {
     let t = &s.tuning;
     let sec = r.section("Position-loop gains and margins (paper Table 2)");

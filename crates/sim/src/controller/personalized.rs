@@ -8,8 +8,8 @@
 use crate::controller::{EcuOutput, EcuSensors, EpsController, FeelSignals};
 use crate::plant::PlantConfig;
 use steerfeel_core::{
-    step, Calibration, CalibrationError, ControllerConfig, ControllerState, InputFault, Status, StepInput,
-    StepOutput, Style, VehicleParameters,
+    step, Calibration, CalibrationError, ControllerConfig, ControllerState, InputFault, Status,
+    StepInput, StepOutput, Style, VehicleParameters,
 };
 
 /// The controller period, s (1 kHz).
