@@ -1,6 +1,7 @@
 //! Stage (d): for each style, the standard tests (static, double lane change, on-center,
 //! return-to-center) with the personalized controller (PID and MPC trackers) and the baseline, on
-//! each road, through `steerfeel_sim::runner::run_scenario`, on all worker threads.
+//! each road, through `steerfeel_sim::runner::run_scenario` ([`crate::run_pool::run_all`] spreads
+//! them over worker threads).
 //!
 //! Every controller step is timed (`steerfeel_sim`'s `Timed`, mean and longest, in
 //! `timings.json`). The report's PID-against-MPC table (Fig. 12) comes from `steerfeel_sim::compare`
