@@ -1,20 +1,24 @@
-//! Stage (e): gain and phase margins of the steering-position loop over 0-140 km/h, for our
-//! schedule and for the paper's Table 2, hands off and relaxed hands on
-//! (`steerfeel_core::tuning`, the linearized column EPS).
+//! Gain and phase margins of the steering-position loop over 0-140 km/h, hands off and relaxed
+//! hands on (`steerfeel_core::tuning`, the linearized column EPS), for the calibration the
+//! personalized controller runs and for the same calibration with the paper's Table 2 gains, and
+//! the stability criteria they are judged by.
 
 use serde::Serialize;
 use steerfeel_core::calibration::{TABLE2_KD_S, TABLE2_KP};
 use steerfeel_core::tuning::{margins, Hands, LoopController, LoopPlantModel, Margins};
 use steerfeel_core::Calibration;
-use steerfeel_sim::controller::personalized::{core_vehicle_parameters, CONTROL_PERIOD_S};
-use steerfeel_sim::plant::PlantConfig;
 
-/// Required gain margin, dB (issue 3's criterion).
+use crate::controller::personalized::{core_vehicle_parameters, CONTROL_PERIOD_S};
+use crate::plant::PlantConfig;
+
+/// Required gain margin, dB.
 pub const MIN_GAIN_MARGIN_DB: f64 = 6.0;
 /// Required phase margin, deg.
 pub const MIN_PHASE_MARGIN_DEG: f64 = 45.0;
 /// Speed step of the sweep, km/h.
 pub const STEP_KPH: f64 = 5.0;
+/// Highest speed of the sweep, km/h.
+pub const MAX_KPH: f64 = 140.0;
 
 /// Gains and margins of one schedule at one speed.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -52,7 +56,7 @@ impl LoopPoint {
             .min(self.phase_margin_hands_on_deg)
     }
 
-    /// Stable with at least 6 dB and 45 deg, hands off and on.
+    /// Stable with at least [`MIN_GAIN_MARGIN_DB`] and [`MIN_PHASE_MARGIN_DEG`], hands off and on.
     pub fn meets_criteria(&self) -> bool {
         self.stable
             && self.min_gain_margin_db() >= MIN_GAIN_MARGIN_DB
@@ -71,14 +75,66 @@ pub struct SpeedRow {
     pub table2: LoopPoint,
 }
 
+/// Which schedule of a [`SpeedRow`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Schedule {
+    /// The calibration the personalized controller runs.
+    Ours,
+    /// The same calibration with Table 2's P and D gains.
+    Table2,
+}
+
+impl SpeedRow {
+    /// The point of `schedule`.
+    pub fn point(&self, schedule: Schedule) -> &LoopPoint {
+        match schedule {
+            Schedule::Ours => &self.ours,
+            Schedule::Table2 => &self.table2,
+        }
+    }
+}
+
 /// The sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MarginsTable {
-    /// Every [`STEP_KPH`] from 0 to 140 km/h.
+    /// Every [`STEP_KPH`] from 0 to [`MAX_KPH`].
     pub rows: Vec<SpeedRow>,
 }
 
-fn point(cal: &Calibration, plant: &PlantConfig, speed_mps: f64) -> LoopPoint {
+impl MarginsTable {
+    /// Smallest gain margin of `schedule` over the sweep, hands off or on, dB.
+    pub fn min_gain_margin_db(&self, schedule: Schedule) -> f64 {
+        self.rows
+            .iter()
+            .map(|r| r.point(schedule).min_gain_margin_db())
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Smallest phase margin of `schedule` over the sweep, hands off or on, deg.
+    pub fn min_phase_margin_deg(&self, schedule: Schedule) -> f64 {
+        self.rows
+            .iter()
+            .map(|r| r.point(schedule).min_phase_margin_deg())
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// `schedule` meets the criteria at every speed.
+    pub fn meets_criteria(&self, schedule: Schedule) -> bool {
+        self.rows.iter().all(|r| r.point(schedule).meets_criteria())
+    }
+
+    /// Speeds where `schedule` misses the criteria, km/h.
+    pub fn failing_speeds_kph(&self, schedule: Schedule) -> Vec<f64> {
+        self.rows
+            .iter()
+            .filter(|r| !r.point(schedule).meets_criteria())
+            .map(|r| r.speed_kph)
+            .collect()
+    }
+}
+
+/// Gains and margins of `cal` on `plant`'s linearized loop at `speed_mps`.
+pub fn loop_point(cal: &Calibration, plant: &PlantConfig, speed_mps: f64) -> LoopPoint {
     let vehicle = core_vehicle_parameters(plant);
     let ctrl = LoopController::from_calibration(cal, speed_mps);
     let m = |hands| -> Margins {
@@ -115,18 +171,18 @@ pub fn table2_calibration(plant: &PlantConfig) -> Calibration {
     cal
 }
 
-/// Margins every 5 km/h over 0-140 km/h for both schedules.
+/// Margins every [`STEP_KPH`] over 0-[`MAX_KPH`] for both schedules.
 pub fn margins_table(plant: &PlantConfig) -> MarginsTable {
     let ours = our_calibration(plant);
     let table2 = table2_calibration(plant);
-    let n = (140.0 / STEP_KPH).round() as usize;
+    let n = (MAX_KPH / STEP_KPH).round() as usize;
     let rows = (0..=n)
         .map(|i| {
             let kph = i as f64 * STEP_KPH;
             SpeedRow {
                 speed_kph: kph,
-                ours: point(&ours, plant, kph / 3.6),
-                table2: point(&table2, plant, kph / 3.6),
+                ours: loop_point(&ours, plant, kph / 3.6),
+                table2: loop_point(&table2, plant, kph / 3.6),
             }
         })
         .collect();
