@@ -3,7 +3,7 @@
 
 use crate::error::CalibrationError;
 use crate::input::StepInput;
-use crate::validate::Fields;
+use crate::validate::{check_fields, Fields};
 
 /// Plausibility limits of the inputs; outside them the step faults.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -44,13 +44,12 @@ impl InputLimits {
     /// Checks every field; the error names the first bad one under `section`.
     pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
         let f = Fields::new(section);
-        f.positive("max_torque_nm", self.max_torque_nm)?;
-        f.positive("max_angle_rad", self.max_angle_rad)?;
-        f.positive("max_rate_radps", self.max_rate_radps)?;
-        f.positive("max_speed_mps", self.max_speed_mps)?;
-        f.positive("max_lateral_accel_mps2", self.max_lateral_accel_mps2)?;
-        f.positive("max_yaw_rate_radps", self.max_yaw_rate_radps)?;
-        f.non_negative("recovery_time_s", self.recovery_time_s)
+        check_fields!(f, self,
+            positive: max_torque_nm, max_angle_rad, max_rate_radps, max_speed_mps,
+                max_lateral_accel_mps2, max_yaw_rate_radps;
+            non_negative: recovery_time_s;
+        );
+        Ok(())
     }
 }
 

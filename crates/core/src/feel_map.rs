@@ -15,7 +15,7 @@ use crate::error::CalibrationError;
 use crate::schedule::{SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
 use crate::single_track::GRAVITY_MPS2;
 use crate::table::interp1;
-use crate::validate::Fields;
+use crate::validate::{check_fields, Fields};
 use crate::Style;
 
 /// One style's feel map: intended torque to target intensity, over [`FeelCalibration`]'s speeds.
@@ -26,7 +26,7 @@ use crate::Style;
 pub struct FeelMapCalibration {
     /// Intended torque below which the target is zero, Nm.
     pub deadband_nm: [f64; SCHEDULE_POINTS],
-    /// Torque per intensity just outside the deadband, Nm per m/s^2 (x 9.81 = Nm/g).
+    /// Torque per intensity just outside the deadband, Nm per m/s^2 (x g = Nm/g).
     pub gradient_nm_per_mps2: [f64; SCHEDULE_POINTS],
     /// Intensity the map saturates at, m/s^2.
     pub saturation_mps2: [f64; SCHEDULE_POINTS],
@@ -103,9 +103,11 @@ impl FeelMapCalibration {
 impl FeelMapCalibration {
     /// Checks every field; the error names the first bad one under `fields`.
     pub fn validate(&self, fields: Fields) -> Result<(), CalibrationError> {
-        fields.all_non_negative("deadband_nm", &self.deadband_nm)?;
-        fields.all_positive("gradient_nm_per_mps2", &self.gradient_nm_per_mps2)?;
-        fields.all_positive("saturation_mps2", &self.saturation_mps2)
+        check_fields!(fields, self,
+            non_negative: deadband_nm;
+            positive: gradient_nm_per_mps2, saturation_mps2;
+        );
+        Ok(())
     }
 }
 
@@ -136,21 +138,13 @@ impl FeelCalibration {
         for style in Style::ALL {
             map_of(self, style).validate(f.sub(style.name()))?;
         }
-        f.positive("blend_time_s", self.blend_time_s)?;
-        f.positive("virtual_inertia_kg_m2", self.virtual_inertia_kg_m2)?;
-        f.positive("virtual_damping_ratio", self.virtual_damping_ratio)?;
-        f.positive(
-            "virtual_max_frequency_radps",
-            self.virtual_max_frequency_radps,
-        )?;
-        f.non_negative(
-            "virtual_transient_damping_nm_s_per_rad",
-            self.virtual_transient_damping_nm_s_per_rad,
-        )?;
-        f.positive(
-            "virtual_transient_corner_radps",
-            self.virtual_transient_corner_radps,
-        )
+        check_fields!(f, self,
+            positive: blend_time_s, virtual_inertia_kg_m2, virtual_damping_ratio,
+                virtual_max_frequency_radps;
+            non_negative: virtual_transient_damping_nm_s_per_rad;
+            positive: virtual_transient_corner_radps;
+        );
+        Ok(())
     }
 }
 

@@ -14,7 +14,7 @@ use crate::filters::FilteredDerivative;
 use crate::schedule::{ANGLE_POINTS, SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
 use crate::table::interp2;
 use crate::table::smoothstep;
-use crate::validate::Fields;
+use crate::validate::{check_fields, Fields};
 
 /// Simulated hysteresis (paper eqs. 4-6), tables over speed (rows) x |steering-wheel angle| (cols).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,21 +74,14 @@ impl HysteresisCalibration {
     /// Checks every field; the error names the first bad one under `section`.
     pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
         let f = Fields::new(section);
-        f.breakpoints("speed_breakpoints_mps", &self.speed_breakpoints_mps)?;
-        f.breakpoints("angle_breakpoints_rad", &self.angle_breakpoints_rad)?;
-        for r in &self.friction_nm {
-            f.all_non_negative("friction_nm", r)?;
-        }
-        for r in &self.friction_relaxation_rad {
-            f.all_positive("friction_relaxation_rad", r)?;
-        }
-        for r in &self.damping_nm_s_per_rad {
-            f.all_non_negative("damping_nm_s_per_rad", r)?;
-        }
-        for r in &self.inertia_kg_m2 {
-            f.all_non_negative("inertia_kg_m2", r)?;
-        }
-        f.positive("acceleration_filter_s", self.acceleration_filter_s)
+        check_fields!(f, self,
+            breakpoints: speed_breakpoints_mps, angle_breakpoints_rad;
+            non_negative: friction_nm;
+            positive: friction_relaxation_rad;
+            non_negative: damping_nm_s_per_rad, inertia_kg_m2;
+            positive: acceleration_filter_s;
+        );
+        Ok(())
     }
 }
 

@@ -16,7 +16,7 @@
 
 use crate::error::CalibrationError;
 use crate::table::smoothstep;
-use crate::validate::Fields;
+use crate::validate::{check_fields, Fields};
 use crate::vehicle::VehicleCalibration;
 
 /// How *steering motion intensity* is formed (see [`crate::intensity`]).
@@ -49,9 +49,11 @@ impl IntensityCalibration {
     /// Checks every field; the error names the first bad one under `section`.
     pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
         let f = Fields::new(section);
-        f.positive("kinematic_speed_mps", self.kinematic_speed_mps)?;
-        f.non_negative("blend_start_mps", self.blend_start_mps)?;
-        f.positive("blend_end_mps", self.blend_end_mps)?;
+        check_fields!(f, self,
+            positive: kinematic_speed_mps;
+            non_negative: blend_start_mps;
+            positive: blend_end_mps;
+        );
         if self.blend_end_mps <= self.blend_start_mps {
             return Err(f.out_of_range("blend_end_mps"));
         }

@@ -3,7 +3,7 @@
 //! plus which way it clipped. Nothing after it can change the torque.
 
 use crate::error::CalibrationError;
-use crate::validate::Fields;
+use crate::validate::{check_fields, Fields};
 
 /// Which way the output limiter clipped last step (for anti-windup).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -46,9 +46,7 @@ impl TorqueLimits {
     /// Checks every field; the error names the first bad one under `section`.
     pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
         let f = Fields::new(section);
-        f.positive("max_assist_nm", self.max_assist_nm)?;
-        f.positive("max_rate_nm_per_s", self.max_rate_nm_per_s)?;
-        f.positive("fault_ramp_nm_per_s", self.fault_ramp_nm_per_s)?;
+        check_fields!(f, self, positive: max_assist_nm, max_rate_nm_per_s, fault_ramp_nm_per_s);
         if self.fault_ramp_nm_per_s > self.max_rate_nm_per_s {
             return Err(f.out_of_range("fault_ramp_nm_per_s"));
         }

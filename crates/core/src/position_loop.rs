@@ -27,7 +27,7 @@ use crate::filters::FilteredDerivative;
 pub use crate::limiter::LimitDirection;
 use crate::schedule::{CHASSIS_POINTS, CHASSIS_SPEEDS_MPS, SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
 use crate::table::interp1;
-use crate::validate::Fields;
+use crate::validate::{check_fields, Fields};
 use crate::vehicle::VehicleParameters;
 
 /// Steering-position loop (paper §3.3, Fig. 7, Table 2).
@@ -119,36 +119,25 @@ impl PositionLoopCalibration {
     /// Checks every field; the error names the first bad one under `section`.
     pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
         let f = Fields::new(section);
-        f.breakpoints("speed_breakpoints_mps", &self.speed_breakpoints_mps)?;
-        f.all_non_negative("kp", &self.kp)?;
-        f.all_non_negative("kd_s", &self.kd_s)?;
-        f.all_non_negative("ki_per_s", &self.ki_per_s)?;
-        f.positive("derivative_filter_s", self.derivative_filter_s)?;
-        f.non_negative("integrator_limit_rad", self.integrator_limit_rad)?;
+        check_fields!(f, self,
+            breakpoints: speed_breakpoints_mps;
+            non_negative: kp, kd_s, ki_per_s;
+            positive: derivative_filter_s;
+            non_negative: integrator_limit_rad;
+        );
         f.in_range(
             "torque_cancellation_lead_s",
-            self.torque_cancellation_lead_s,
+            &self.torque_cancellation_lead_s,
             0.0,
             0.1,
         )?;
-        f.breakpoints(
-            "hold_speed_breakpoints_mps",
-            &self.hold_speed_breakpoints_mps,
-        )?;
-        f.all_non_negative("hold_stiffness_nm_per_rad", &self.hold_stiffness_nm_per_rad)?;
-        f.all_positive("hold_torque_max_nm", &self.hold_torque_max_nm)?;
-        f.positive(
-            "stiffness_floor_nm_per_rad",
-            self.stiffness_floor_nm_per_rad,
-        )?;
-        f.positive(
-            "reference_rate_limit_radps",
-            self.reference_rate_limit_radps,
-        )?;
-        f.positive(
-            "reference_accel_limit_radps2",
-            self.reference_accel_limit_radps2,
-        )
+        check_fields!(f, self,
+            breakpoints: hold_speed_breakpoints_mps;
+            non_negative: hold_stiffness_nm_per_rad;
+            positive: hold_torque_max_nm, stiffness_floor_nm_per_rad, reference_rate_limit_radps,
+                reference_accel_limit_radps2;
+        );
+        Ok(())
     }
 }
 

@@ -16,7 +16,7 @@
 use crate::error::CalibrationError;
 use crate::schedule::{SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
 use crate::table::interp1;
-use crate::validate::Fields;
+use crate::validate::{check_fields, Fields};
 
 /// Return-to-center (paper §3.1, Fig. 4).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -75,21 +75,20 @@ impl ReturnToCenterCalibration {
     /// Checks every field; the error names the first bad one under `section`.
     pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
         let f = Fields::new(section);
-        f.breakpoints("speed_breakpoints_mps", &self.speed_breakpoints_mps)?;
-        f.all_non_negative("return_gain_per_s", &self.return_gain_per_s)?;
-        f.all_non_negative("max_return_rate_radps", &self.max_return_rate_radps)?;
-        f.all_non_negative("min_return_rate_radps", &self.min_return_rate_radps)?;
-        f.positive("release_torque_nm", self.release_torque_nm)?;
-        f.non_negative("release_delay_s", self.release_delay_s)?;
-        f.non_negative("hold_rate_radps", self.hold_rate_radps)?;
-        f.positive("steer_torque_nm", self.steer_torque_nm)?;
+        check_fields!(f, self,
+            breakpoints: speed_breakpoints_mps;
+            non_negative: return_gain_per_s, max_return_rate_radps, min_return_rate_radps;
+            positive: release_torque_nm;
+            non_negative: release_delay_s, hold_rate_radps;
+            positive: steer_torque_nm;
+        );
         if self.steer_torque_nm < self.release_torque_nm {
             return Err(f.out_of_range("steer_torque_nm"));
         }
-        f.positive("active_return_torque_nm", self.active_return_torque_nm)?;
-        f.positive("torque_filter_s", self.torque_filter_s)?;
-        f.positive("engage_time_s", self.engage_time_s)?;
-        f.positive("disengage_time_s", self.disengage_time_s)
+        check_fields!(f, self,
+            positive: active_return_torque_nm, torque_filter_s, engage_time_s, disengage_time_s;
+        );
+        Ok(())
     }
 }
 

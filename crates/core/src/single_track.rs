@@ -79,3 +79,28 @@ pub trait SingleTrack {
         v2 / (self.wheelbase_m() + self.understeer_gradient_rad_per_mps2() * v2)
     }
 }
+
+/// Implements [`SingleTrack`] for a struct whose fields are named like the trait's five parameter
+/// methods (`mass_kg`, `cg_to_front_axle_m`, ...), as every parameter set in the workspace is.
+#[macro_export]
+macro_rules! impl_single_track {
+    ($type:ty) => {
+        impl $crate::SingleTrack for $type {
+            fn mass_kg(&self) -> f64 {
+                self.mass_kg
+            }
+            fn cg_to_front_axle_m(&self) -> f64 {
+                self.cg_to_front_axle_m
+            }
+            fn cg_to_rear_axle_m(&self) -> f64 {
+                self.cg_to_rear_axle_m
+            }
+            fn front_cornering_stiffness_n_per_rad(&self) -> f64 {
+                self.front_cornering_stiffness_n_per_rad
+            }
+            fn rear_cornering_stiffness_n_per_rad(&self) -> f64 {
+                self.rear_cornering_stiffness_n_per_rad
+            }
+        }
+    };
+}

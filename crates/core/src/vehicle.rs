@@ -6,7 +6,7 @@
 
 use crate::error::CalibrationError;
 use crate::single_track::SingleTrack;
-use crate::validate::Fields;
+use crate::validate::{check_fields, Fields};
 
 /// Physical parameters of the vehicle and the column EPS (SI units, values at the column unless
 /// a name says otherwise).
@@ -87,58 +87,15 @@ impl VehicleParameters {
     /// Checks every parameter; the error names the first bad one under `section`.
     pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
         let f = Fields::new(section);
-        for (field, value) in [
-            ("mass_kg", self.mass_kg),
-            ("cg_to_front_axle_m", self.cg_to_front_axle_m),
-            ("cg_to_rear_axle_m", self.cg_to_rear_axle_m),
-            (
-                "front_cornering_stiffness_n_per_rad",
-                self.front_cornering_stiffness_n_per_rad,
-            ),
-            (
-                "rear_cornering_stiffness_n_per_rad",
-                self.rear_cornering_stiffness_n_per_rad,
-            ),
-            ("steering_ratio", self.steering_ratio),
-            ("tire_twist_radius_m", self.tire_twist_radius_m),
-            ("tire_twist_relaxation_m", self.tire_twist_relaxation_m),
-            ("design_mu", self.design_mu),
-            (
-                "steering_wheel_inertia_kg_m2",
-                self.steering_wheel_inertia_kg_m2,
-            ),
-            (
-                "torsion_bar_stiffness_nm_per_rad",
-                self.torsion_bar_stiffness_nm_per_rad,
-            ),
-            ("column_inertia_kg_m2", self.column_inertia_kg_m2),
-        ] {
-            f.positive(field, value)?;
-        }
-        for (field, value) in [
-            ("pneumatic_trail_m", self.pneumatic_trail_m),
-            ("mechanical_trail_m", self.mechanical_trail_m),
-            ("jacking_lever_m_per_rad", self.jacking_lever_m_per_rad),
-            (
-                "tire_twist_stiffness_nm_per_rad",
-                self.tire_twist_stiffness_nm_per_rad,
-            ),
-            (
-                "steering_wheel_damping_nm_s_per_rad",
-                self.steering_wheel_damping_nm_s_per_rad,
-            ),
-            (
-                "torsion_bar_damping_nm_s_per_rad",
-                self.torsion_bar_damping_nm_s_per_rad,
-            ),
-            (
-                "column_damping_nm_s_per_rad",
-                self.column_damping_nm_s_per_rad,
-            ),
-            ("motor_lag_s", self.motor_lag_s),
-        ] {
-            f.non_negative(field, value)?;
-        }
+        check_fields!(f, self,
+            positive: mass_kg, cg_to_front_axle_m, cg_to_rear_axle_m,
+                front_cornering_stiffness_n_per_rad, rear_cornering_stiffness_n_per_rad,
+                steering_ratio, tire_twist_radius_m, tire_twist_relaxation_m, design_mu,
+                steering_wheel_inertia_kg_m2, torsion_bar_stiffness_nm_per_rad, column_inertia_kg_m2;
+            non_negative: pneumatic_trail_m, mechanical_trail_m, jacking_lever_m_per_rad,
+                tire_twist_stiffness_nm_per_rad, steering_wheel_damping_nm_s_per_rad,
+                torsion_bar_damping_nm_s_per_rad, column_damping_nm_s_per_rad, motor_lag_s;
+        );
         Ok(())
     }
 
@@ -230,46 +187,22 @@ impl VehicleCalibration {
     /// Checks every field; the error names the first bad one under `section`.
     pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
         let f = Fields::new(section);
-        f.positive("wheelbase_m", self.wheelbase_m)?;
-        f.positive("steering_ratio", self.steering_ratio)?;
+        check_fields!(f, self, positive: wheelbase_m, steering_ratio);
         f.in_range(
             "understeer_gradient_rad_per_mps2",
-            self.understeer_gradient_rad_per_mps2,
+            &self.understeer_gradient_rad_per_mps2,
             -0.05,
             0.05,
         )?;
-        f.positive(
-            "torsion_bar_stiffness_nm_per_rad",
-            self.torsion_bar_stiffness_nm_per_rad,
-        )?;
-        f.non_negative(
-            "steering_wheel_inertia_kg_m2",
-            self.steering_wheel_inertia_kg_m2,
-        )?;
-        f.non_negative(
-            "steering_wheel_damping_nm_s_per_rad",
-            self.steering_wheel_damping_nm_s_per_rad,
-        )
+        check_fields!(f, self,
+            positive: torsion_bar_stiffness_nm_per_rad;
+            non_negative: steering_wheel_inertia_kg_m2, steering_wheel_damping_nm_s_per_rad;
+        );
+        Ok(())
     }
 }
 
-impl SingleTrack for VehicleParameters {
-    fn mass_kg(&self) -> f64 {
-        self.mass_kg
-    }
-    fn cg_to_front_axle_m(&self) -> f64 {
-        self.cg_to_front_axle_m
-    }
-    fn cg_to_rear_axle_m(&self) -> f64 {
-        self.cg_to_rear_axle_m
-    }
-    fn front_cornering_stiffness_n_per_rad(&self) -> f64 {
-        self.front_cornering_stiffness_n_per_rad
-    }
-    fn rear_cornering_stiffness_n_per_rad(&self) -> f64 {
-        self.rear_cornering_stiffness_n_per_rad
-    }
-}
+crate::impl_single_track!(VehicleParameters);
 
 impl Default for VehicleParameters {
     fn default() -> Self {

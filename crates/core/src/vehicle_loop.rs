@@ -15,7 +15,7 @@ use crate::intensity::{steady_state_intensity_per_angle, IntensityCalibration};
 use crate::schedule::{CHASSIS_POINTS, CHASSIS_SPEEDS_MPS};
 use crate::table::interp1;
 use crate::table::smoothstep;
-use crate::validate::Fields;
+use crate::validate::{check_fields, Fields};
 use crate::vehicle::VehicleCalibration;
 
 /// Vehicle-motion loop (paper §3.2, Fig. 6).
@@ -84,29 +84,24 @@ impl VehicleLoopCalibration {
     /// Checks every field; the error names the first bad one under `section`.
     pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
         let f = Fields::new(section);
-        f.non_negative("kp", self.kp)?;
-        f.non_negative("ki_per_s", self.ki_per_s)?;
-        f.non_negative("kd_s", self.kd_s)?;
-        f.positive("derivative_filter_s", self.derivative_filter_s)?;
-        f.non_negative("integrator_limit_mps2", self.integrator_limit_mps2)?;
-        f.non_negative("correction_limit_mps2", self.correction_limit_mps2)?;
-        f.in_range("grip_ratio_saturated", self.grip_ratio_saturated, 0.0, 1.0)?;
-        f.in_range("grip_ratio_gripping", self.grip_ratio_gripping, 0.0, 1.0)?;
+        check_fields!(f, self,
+            non_negative: kp, ki_per_s, kd_s;
+            positive: derivative_filter_s;
+            non_negative: integrator_limit_mps2, correction_limit_mps2;
+        );
+        f.in_range("grip_ratio_saturated", &self.grip_ratio_saturated, 0.0, 1.0)?;
+        f.in_range("grip_ratio_gripping", &self.grip_ratio_gripping, 0.0, 1.0)?;
         if self.grip_ratio_gripping <= self.grip_ratio_saturated {
             return Err(f.out_of_range("grip_ratio_gripping"));
         }
-        f.positive("grip_check_min_mps2", self.grip_check_min_mps2)?;
-        f.non_negative("grip_prediction_lag_s", self.grip_prediction_lag_s)?;
-        f.non_negative("grip_filter_s", self.grip_filter_s)?;
-        f.positive("integrator_leak_s", self.integrator_leak_s)?;
-        f.breakpoints(
-            "chassis_speed_breakpoints_mps",
-            &self.chassis_speed_breakpoints_mps,
-        )?;
-        f.all_positive(
-            "angle_per_intensity_rad_per_mps2",
-            &self.angle_per_intensity_rad_per_mps2,
-        )
+        check_fields!(f, self,
+            positive: grip_check_min_mps2;
+            non_negative: grip_prediction_lag_s, grip_filter_s;
+            positive: integrator_leak_s;
+            breakpoints: chassis_speed_breakpoints_mps;
+            positive: angle_per_intensity_rad_per_mps2;
+        );
+        Ok(())
     }
 }
 

@@ -4,7 +4,6 @@
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-use steerfeel_core::SingleTrack;
 pub use steerfeel_core::GRAVITY_MPS2;
 
 /// Parameters of the single-track vehicle. Every field is in SI units.
@@ -245,27 +244,12 @@ impl VehicleParams {
     }
 }
 
-impl SingleTrack for VehicleParams {
-    fn mass_kg(&self) -> f64 {
-        self.mass_kg
-    }
-    fn cg_to_front_axle_m(&self) -> f64 {
-        self.cg_to_front_axle_m
-    }
-    fn cg_to_rear_axle_m(&self) -> f64 {
-        self.cg_to_rear_axle_m
-    }
-    fn front_cornering_stiffness_n_per_rad(&self) -> f64 {
-        self.front_cornering_stiffness_n_per_rad
-    }
-    fn rear_cornering_stiffness_n_per_rad(&self) -> f64 {
-        self.rear_cornering_stiffness_n_per_rad
-    }
-}
+steerfeel_core::impl_single_track!(VehicleParams);
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use steerfeel_core::SingleTrack;
 
     #[test]
     fn paper_understeers_and_printed_oversteers() {
