@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{steerfeel, tmp_dir};
+use common::{path_str, simulate_return, steerfeel, tmp_dir};
 use steerfeel_core::Style;
 use steerfeel_demo::run_plots::{write_run_plots, FeelTarget};
 use steerfeel_sim::controller::PersonalizedController;
@@ -15,20 +15,17 @@ fn personalized_run_logs_feel_signals_metrics_and_plots() {
     let csv = dir.join("rtc.csv");
     let metrics = dir.join("m.json");
     let plots = dir.join("plots");
-    let o = steerfeel(&[
-        "simulate",
-        "--scenario",
-        "return",
+    let o = simulate_return(&[
         "--controller",
         "personalized",
         "--style",
         "aggressive",
         "--out",
-        csv.to_str().unwrap(),
+        path_str(&csv),
         "--metrics",
-        metrics.to_str().unwrap(),
+        path_str(&metrics),
         "--plot",
-        plots.to_str().unwrap(),
+        path_str(&plots),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = std::fs::read_to_string(&csv).unwrap();
@@ -65,15 +62,7 @@ fn personalized_run_logs_feel_signals_metrics_and_plots() {
 fn style_and_tracker_need_the_personalized_controller() {
     let dir = tmp_dir("baseline-style");
     let csv = dir.join("x.csv");
-    let o = steerfeel(&[
-        "simulate",
-        "--scenario",
-        "return",
-        "--style",
-        "aggressive",
-        "--out",
-        csv.to_str().unwrap(),
-    ]);
+    let o = simulate_return(&["--style", "aggressive", "--out", path_str(&csv)]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("--controller personalized"));
     assert!(!csv.exists());
@@ -99,17 +88,9 @@ fn a_calibration_file_drives_the_controller_and_a_bad_one_is_refused() {
     let good = dir.join("cal.toml");
     std::fs::write(&good, toml::to_string(&cal).unwrap()).unwrap();
     let run = |extra: &[&str], out: &std::path::Path| {
-        let mut args = vec![
-            "simulate",
-            "--scenario",
-            "return",
-            "--controller",
-            "personalized",
-            "--out",
-            out.to_str().unwrap(),
-        ];
+        let mut args = vec!["--controller", "personalized", "--out", path_str(out)];
         args.extend_from_slice(extra);
-        steerfeel(&args)
+        simulate_return(&args)
     };
     // The file holding the vehicle's own calibration gives the very same run.
     let a = dir.join("a.csv");

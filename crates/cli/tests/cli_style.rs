@@ -3,12 +3,15 @@
 
 mod common;
 
-use common::{stderr, stdout, steerfeel, tmp_dir, workspace};
+use common::{path_str as s, stderr, stdout, steerfeel, tmp_dir, train, workspace};
 use std::path::Path;
 use std::process::Output;
 
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+/// Runs `steerfeel recognize --model <model>` followed by `args`.
+fn recognize(model: &Path, args: &[&str]) -> Output {
+    let mut all = vec!["recognize", "--model", s(model)];
+    all.extend_from_slice(args);
+    steerfeel(&all)
 }
 
 fn json(o: &Output) -> serde_json::Value {
@@ -51,15 +54,7 @@ fn train_and_recognize_a_simulated_population() {
     assert!(o.status.success(), "{}", stderr(&o));
     let model = d.join("model.json");
     let report = d.join("report.json");
-    let o = steerfeel(&[
-        "train",
-        "--logs",
-        s(&pop),
-        "--out",
-        s(&model),
-        "--report",
-        s(&report),
-    ]);
+    let o = train(&pop, &model, Some(&report));
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
     println!("{text}");
@@ -91,11 +86,7 @@ fn train_and_recognize_a_simulated_population() {
     assert_eq!(m["format_version"], 1);
     // Same logs and seed: same model bytes.
     let model2 = d.join("model2.json");
-    assert!(
-        steerfeel(&["train", "--logs", s(&pop), "--out", s(&model2)])
-            .status
-            .success()
-    );
+    assert!(train(&pop, &model2, None).status.success());
     assert_eq!(
         std::fs::read(&model).unwrap(),
         std::fs::read(&model2).unwrap()
@@ -108,27 +99,14 @@ fn train_and_recognize_a_simulated_population() {
         let name = format!("driver_{k:03}.csv");
         std::fs::copy(pop.join(&name), bare.join(&name)).unwrap();
     }
-    let o = steerfeel(&[
-        "train",
-        "--logs",
-        s(&bare),
-        "--out",
-        s(&d.join("bare.json")),
-    ]);
+    let o = train(&bare, &d.join("bare.json"), None);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("from 4 drivers"), "{}", stdout(&o));
     assert!(!stdout(&o).contains("latent truth"), "{}", stdout(&o));
 
     // One log, once and continuous, text and JSON.
     let log = pop.join("driver_000.csv");
-    let v = json(&steerfeel(&[
-        "recognize",
-        "--model",
-        s(&model),
-        "--log",
-        s(&log),
-        "--json",
-    ]));
+    let v = json(&recognize(&model, &["--log", s(&log), "--json"]));
     assert!(["aggressive", "normal", "conservative"].contains(&v["style"].as_str().unwrap()));
     assert_eq!(v["events_used"], 1);
     assert!((sum_probabilities(&v["probabilities"]) - 1.0).abs() < 1e-9);
@@ -138,32 +116,19 @@ fn train_and_recognize_a_simulated_population() {
         .max_by(|a, b| p[a].as_f64().unwrap().total_cmp(&p[b].as_f64().unwrap()))
         .unwrap();
     assert_eq!(v["style"], top);
-    let v = json(&steerfeel(&[
-        "recognize",
-        "--model",
-        s(&model),
-        "--log",
-        s(&log),
-        "--mode",
-        "continuous",
-        "--json",
-    ]));
+    let v = json(&recognize(
+        &model,
+        &["--log", s(&log), "--mode", "continuous", "--json"],
+    ));
     // regression guard: continuous mode uses every event of the drive, not just the first;
     // measured 11 events on this log.
     assert!(v["events_used"].as_u64().unwrap() >= 9);
-    let o = steerfeel(&["recognize", "--model", s(&model), "--log", s(&log)]);
+    let o = recognize(&model, &["--log", s(&log)]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("style: "), "{}", stdout(&o));
 
     // The population scored against truth.csv (here the training drivers themselves).
-    let v = json(&steerfeel(&[
-        "recognize",
-        "--model",
-        s(&model),
-        "--population",
-        s(&pop),
-        "--json",
-    ]));
+    let v = json(&recognize(&model, &["--population", s(&pop), "--json"]));
     let rows = v["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 16);
     let truth = std::fs::read_to_string(pop.join("truth.csv")).unwrap();
@@ -192,21 +157,13 @@ fn train_and_recognize_a_simulated_population() {
         real.display()
     );
     {
-        let args = [
-            "recognize",
-            "--model",
-            s(&model),
-            "--log",
-            s(&real),
-            "--columns",
-            s(&map),
-        ];
-        let o = steerfeel(&args);
+        let args = ["--log", s(&real), "--columns", s(&map)];
+        let o = recognize(&model, &args);
         assert!(o.status.success(), "{}", stderr(&o));
         assert!(stdout(&o).contains("no steering event"), "{}", stdout(&o));
         let mut with_json = args.to_vec();
         with_json.push("--json");
-        let v = json(&steerfeel(&with_json));
+        let v = json(&recognize(&model, &with_json));
         assert!(v["style"].is_null());
         assert_eq!(v["events_used"], 0);
         assert!(v["message"].as_str().unwrap().contains("4.6 deg"));
@@ -226,8 +183,7 @@ fn bad_logs_and_models(d: &Path, model: &Path, good_log: &Path) {
         std::fs::write(&p, lines.join("\n") + "\n").unwrap();
         p
     };
-    let rec =
-        |log: &Path| steerfeel(&["recognize", "--model", s(model), "--log", s(log), "--json"]);
+    let rec = |log: &Path| recognize(model, &["--log", s(log), "--json"]);
 
     // Missing column.
     let cols: Vec<&str> = header.split(',').collect();
@@ -249,12 +205,17 @@ fn bad_logs_and_models(d: &Path, model: &Path, good_log: &Path) {
         &["missing.csv", "missing column `yaw_rate_radps`"],
     );
 
+    // The log with the cell at 0-based `row` and `col` replaced by `value`.
+    let with_cell = |row: usize, col: usize, value: &str| {
+        let mut bad = lines.clone();
+        let mut cells: Vec<&str> = bad[row].split(',').collect();
+        cells[col] = value;
+        bad[row] = cells.join(",");
+        bad
+    };
+
     // Non-numeric cell at line 11, column 3.
-    let mut bad = lines.clone();
-    let mut cells: Vec<String> = bad[10].split(',').map(String::from).collect();
-    cells[2] = "abc".into();
-    bad[10] = cells.join(",");
-    let p = write("text.csv", &bad);
+    let p = write("text.csv", &with_cell(10, 2, "abc"));
     fails_with(
         &rec(&p),
         &[
@@ -266,19 +227,11 @@ fn bad_logs_and_models(d: &Path, model: &Path, good_log: &Path) {
     );
 
     // NaN.
-    let mut bad = lines.clone();
-    let mut cells: Vec<String> = bad[20].split(',').map(String::from).collect();
-    cells[1] = "NaN".into();
-    bad[20] = cells.join(",");
-    let p = write("nan.csv", &bad);
+    let p = write("nan.csv", &with_cell(20, 1, "NaN"));
     fails_with(&rec(&p), &["nan.csv:21", "speed_mps", "not finite"]);
 
     // Time going backwards at line 31.
-    let mut bad = lines.clone();
-    let mut cells: Vec<String> = bad[30].split(',').map(String::from).collect();
-    cells[0] = "0.1".into();
-    bad[30] = cells.join(",");
-    let p = write("back.csv", &bad);
+    let p = write("back.csv", &with_cell(30, 0, "0.1"));
     fails_with(&rec(&p), &["back.csv:31", "time_s", "does not increase"]);
 
     // Models of the wrong version or shape.
@@ -288,13 +241,13 @@ fn bad_logs_and_models(d: &Path, model: &Path, good_log: &Path) {
     v2["format_version"] = 2.into();
     let p = d.join("v2.json");
     std::fs::write(&p, v2.to_string()).unwrap();
-    let o = steerfeel(&["recognize", "--model", s(&p), "--log", s(good_log)]);
+    let o = recognize(&p, &["--log", s(good_log)]);
     fails_with(&o, &["v2.json", "format version 2", "version 1"]);
     let mut shape = m.clone();
     shape["network"]["hidden_bias"] = serde_json::json!([0.0, 1.0]);
     let p = d.join("shape.json");
     std::fs::write(&p, shape.to_string()).unwrap();
-    let o = steerfeel(&["recognize", "--model", s(&p), "--log", s(good_log)]);
+    let o = recognize(&p, &["--log", s(good_log)]);
     fails_with(&o, &["shape.json", "network.hidden_bias", "10"]);
 
     // Training from a population with a broken log writes nothing.
@@ -310,21 +263,13 @@ fn bad_logs_and_models(d: &Path, model: &Path, good_log: &Path) {
     .unwrap();
     let out = d.join("never.json");
     let rep = d.join("never-report.json");
-    let o = steerfeel(&[
-        "train",
-        "--logs",
-        s(&pop),
-        "--out",
-        s(&out),
-        "--report",
-        s(&rep),
-    ]);
+    let o = train(&pop, &out, Some(&rep));
     fails_with(&o, &["b.csv:11", "`abc`"]);
     assert!(!out.exists() && !rep.exists());
 
     // A population directory that does not exist: the path and the OS reason, each once.
     let missing = d.join("no-such-population");
-    let o = steerfeel(&["train", "--logs", s(&missing), "--out", s(&out)]);
+    let o = train(&missing, &out, None);
     fails_with(&o, &["no-such-population"]);
     let e = stderr(&o);
     assert_eq!(e.matches("os error").count(), 1, "{e}");

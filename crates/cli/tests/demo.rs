@@ -7,7 +7,6 @@
 //! where it fails.
 
 use serde_json::Value;
-use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::OnceLock;
@@ -15,6 +14,9 @@ use std::time::{Duration, Instant};
 
 use steerfeel_demo::stdout_table::stdout_table;
 use steerfeel_demo::{DemoConfig, DemoOutcome, NoProgress};
+use steerfeel_testkit::{
+    assert_figure_rendered, assert_quiet_self_contained_load, dump_dom, require_or_skip, Tool,
+};
 
 fn tmp(name: &str) -> PathBuf {
     Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("demo-{name}"))
@@ -187,103 +189,26 @@ fn figure_ids(html: &str) -> Vec<String> {
         .collect()
 }
 
-/// The headless Chromium to use, if installed.
-fn chromium() -> Option<PathBuf> {
-    let path = std::env::var_os("STEERFEEL_CHROMIUM")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("/usr/bin/chromium"));
-    path.exists().then_some(path)
-}
-
-/// Dumps the DOM of `page` with the console log on stderr; kills the browser after 90 s.
-fn dump_dom(browser: &Path, page: &Path, profile: &Path) -> (String, String) {
-    let _ = std::fs::remove_dir_all(profile);
-    let mut child = Command::new(browser)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--enable-logging=stderr",
-            "--v=1",
-            "--dump-dom",
-        ])
-        .arg(format!("--user-data-dir={}", profile.display()))
-        .arg(format!("file://{}", page.display()))
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start chromium");
-    let mut out = child.stdout.take().expect("stdout");
-    let mut err = child.stderr.take().expect("stderr");
-    let out_t = std::thread::spawn(move || {
-        let mut s = String::new();
-        let _ = out.read_to_string(&mut s);
-        s
-    });
-    let err_t = std::thread::spawn(move || {
-        let mut s = String::new();
-        let _ = err.read_to_string(&mut s);
-        s
-    });
-    let start = Instant::now();
-    loop {
-        if let Some(status) = child.try_wait().expect("wait") {
-            assert!(status.success(), "chromium exited with {status}");
-            break;
-        }
-        if start.elapsed() > Duration::from_secs(90) {
-            let _ = child.kill();
-            panic!("chromium did not finish within 90 s");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    (
-        out_t.join().unwrap_or_default(),
-        err_t.join().unwrap_or_default(),
-    )
-}
-
 #[test]
 fn report_renders_in_chromium_with_every_plot() {
-    let Some(browser) = chromium() else {
-        if std::env::var("CI").as_deref() == Ok("true") {
-            panic!("headless Chromium missing under CI=true: run scripts/setup-chromium.sh");
-        }
-        eprintln!(
-            "skipped: report_renders_in_chromium_with_every_plot: headless Chromium not found \
-             (/usr/bin/chromium or STEERFEEL_CHROMIUM); run scripts/setup-chromium.sh"
-        );
+    let Some(browser) =
+        require_or_skip(Tool::Chromium, "report_renders_in_chromium_with_every_plot")
+    else {
         return;
     };
     let run = quick();
     let page = std::fs::canonicalize(run.dir.join("index.html")).expect("index.html");
     let source = std::fs::read_to_string(&page).unwrap();
     let ids = figure_ids(&source);
-    let (dom, log) = dump_dom(&browser, &page, &tmp("chromium-profile"));
-    let console: Vec<&str> = log.lines().filter(|l| l.contains(":CONSOLE")).collect();
-    assert!(console.is_empty(), "console messages: {console:#?}");
-    let url = format!("file://{}", page.display());
-    let loads: Vec<&str> = log
-        .lines()
-        .filter_map(|l| {
-            l.split_once("FileURLLoader::Start: ")
-                .map(|(_, u)| u.trim())
-        })
-        .collect();
-    assert!(
-        loads.contains(&url.as_str()),
-        "page load not in the log: {loads:?}"
+    // The watchdog only stops a hung browser; the page loads in a few seconds.
+    let dump = dump_dom(
+        &browser,
+        &page,
+        &tmp("chromium-profile"),
+        Duration::from_secs(90),
     );
-    assert!(
-        loads.iter().all(|u| *u == url),
-        "the page loaded other files: {loads:?}"
-    );
+    assert_quiet_self_contained_load(&dump.log, &page);
+    let dom = &dump.dom;
     assert!(dom.contains("<h1>steerfeel demo"), "page did not load");
     assert_eq!(
         dom.matches("<figure class=\"sf-figure\"").count(),
@@ -314,16 +239,7 @@ fn report_renders_in_chromium_with_every_plot() {
         expected.push(format!("mpc-aggressive-{test}"));
     }
     for id in &expected {
-        let start = dom
-            .find(&format!("id=\"fig-{id}\""))
-            .unwrap_or_else(|| panic!("plot {id} missing from the DOM"));
-        let end = start + dom[start..].find("</figure>").expect("figure closes");
-        let fig = &dom[start..end];
-        assert!(
-            fig.contains("<svg") && fig.contains("</svg>"),
-            "{id}: no SVG"
-        );
-        assert!(fig.contains("<figcaption>"), "{id}: no caption");
+        assert_figure_rendered(dom, id);
     }
     assert!(
         dom.matches("<table class=\"sf-table\">").count() >= 4,

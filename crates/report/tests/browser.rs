@@ -10,65 +10,16 @@
 mod sample;
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::time::Duration;
 
-use steerfeel_testkit::{require_or_skip, run_with_watchdog, Tool};
+use steerfeel_testkit::{
+    assert_figure_rendered, assert_quiet_self_contained_load, console_lines, dump_dom,
+    require_or_skip, run_chromium, Tool,
+};
 
-/// Flags for a quiet, offline, throw-away browser (root in CI needs --no-sandbox).
-const FLAGS: &[&str] = &[
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--hide-scrollbars",
-];
-
-/// Output of one Chromium run.
-struct Run {
-    stdout: String,
-    stderr: String,
-}
-
-/// Runs `chromium` on `page` with `extra` flags and a fresh profile. The 60 s watchdog only
-/// stops a hung browser; a normal run takes a few seconds.
-fn run_chromium(chromium: &Path, page: &Path, profile: &Path, extra: &[String]) -> Run {
-    let _ = std::fs::remove_dir_all(profile);
-    let out = run_with_watchdog(
-        Command::new(chromium)
-            .args(FLAGS)
-            .arg(format!("--user-data-dir={}", profile.display()))
-            .args(extra)
-            .arg(format!("file://{}", page.display())),
-        Duration::from_secs(60),
-    );
-    assert!(out.status.success(), "chromium exited with {}", out.status);
-    Run {
-        stdout: out.stdout,
-        stderr: out.stderr,
-    }
-}
-
-/// Console messages from the log. The report has no scripts, so any message at all (an error,
-/// a failed load, a CSP complaint) is a defect.
-fn console_lines(stderr: &str) -> Vec<&str> {
-    stderr.lines().filter(|l| l.contains(":CONSOLE")).collect()
-}
-
-/// URLs the page made the browser load, from the file loader's verbose log.
-fn loaded_urls(stderr: &str) -> Vec<&str> {
-    stderr
-        .lines()
-        .filter_map(|l| {
-            l.split_once("FileURLLoader::Start: ")
-                .map(|(_, url)| url.trim())
-        })
-        .collect()
-}
+/// The watchdog on each Chromium run: it only stops a hung browser; a normal run takes a few
+/// seconds.
+const LIMIT: Duration = Duration::from_secs(60);
 
 fn tmp(name: &str) -> PathBuf {
     Path::new(env!("CARGO_TARGET_TMPDIR")).join(name)
@@ -90,17 +41,8 @@ fn console_detection_catches_a_scripted_error() {
         "<!DOCTYPE html><html><body><script>console.error('control-error')</script></body></html>",
     )
     .expect("write page");
-    let run = run_chromium(
-        &chromium,
-        &page,
-        &dir.join("profile"),
-        &[
-            "--enable-logging=stderr".into(),
-            "--v=1".into(),
-            "--dump-dom".into(),
-        ],
-    );
-    let lines = console_lines(&run.stderr);
+    let run = dump_dom(&chromium, &page, &dir.join("profile"), LIMIT);
+    let lines = console_lines(&run.log);
     assert!(
         lines.iter().any(|l| l.contains("control-error")),
         "the console scan missed a console.error; log lines containing CONSOLE: {lines:?}"
@@ -133,18 +75,7 @@ fn report_renders_in_chromium_with_every_figure() {
     let dom_page = page.clone();
     let dom_profile = dir.join("profile-dom");
     let dom_chromium = chromium.clone();
-    let dom = std::thread::spawn(move || {
-        run_chromium(
-            &dom_chromium,
-            &dom_page,
-            &dom_profile,
-            &[
-                "--enable-logging=stderr".into(),
-                "--v=1".into(),
-                "--dump-dom".into(),
-            ],
-        )
-    });
+    let dom = std::thread::spawn(move || dump_dom(&dom_chromium, &dom_page, &dom_profile, LIMIT));
     let _shot_run = run_chromium(
         &chromium,
         &page,
@@ -153,28 +84,13 @@ fn report_renders_in_chromium_with_every_figure() {
             "--window-size=1800,3200".into(),
             format!("--screenshot={}", shot.display()),
         ],
+        LIMIT,
     );
     let dom = dom.join().expect("dom thread");
 
-    let console = console_lines(&dom.stderr);
-    assert!(
-        console.is_empty(),
-        "console messages while loading the report: {console:#?}"
-    );
-    let index_url = format!("file://{}", page.display());
-    let loaded = loaded_urls(&dom.stderr);
-    // The page's own load must show up, or the scan for other loads proves nothing.
-    assert!(
-        loaded.contains(&index_url.as_str()),
-        "file loads not visible in the log: {loaded:?}"
-    );
-    let foreign: Vec<&str> = loaded.into_iter().filter(|u| *u != index_url).collect();
-    assert!(
-        foreign.is_empty(),
-        "the page loaded other files: {foreign:?}"
-    );
+    assert_quiet_self_contained_load(&dom.log, &page);
 
-    let html = &dom.stdout;
+    let html = &dom.dom;
     assert!(
         html.contains("<h1>steerfeel sample report</h1>"),
         "page did not load: {}",
@@ -186,16 +102,7 @@ fn report_renders_in_chromium_with_every_figure() {
         "figure count in the DOM"
     );
     for id in &ids {
-        let start = html
-            .find(&format!("id=\"fig-{id}\""))
-            .unwrap_or_else(|| panic!("figure {id} missing from the DOM"));
-        let end = start + html[start..].find("</figure>").expect("figure closes");
-        let fig = &html[start..end];
-        assert!(
-            fig.contains("<svg") && fig.contains("</svg>"),
-            "figure {id} has no inline SVG"
-        );
-        assert!(fig.contains("<figcaption>"), "figure {id} has no caption");
+        assert_figure_rendered(html, id);
     }
     for forbidden in [
         "<script", "<link", "<img", "<iframe", "url(", "https://", "@import",

@@ -19,6 +19,18 @@ fn texts(doc: &roxmltree::Document<'_>) -> Vec<String> {
         .collect()
 }
 
+/// How many `<tag>` elements are filled with `color`.
+fn count_filled(doc: &roxmltree::Document<'_>, tag: &str, color: &str) -> usize {
+    doc.descendants()
+        .filter(|n| n.has_tag_name(tag) && n.attribute("fill") == Some(color))
+        .count()
+}
+
+/// Asserts that some text in `t` satisfies `pred`; the message lists every text.
+fn assert_some_text(t: &[String], pred: impl Fn(&str) -> bool) {
+    assert!(t.iter().any(|s| pred(s)), "{t:?}");
+}
+
 /// Vertices of every `<polyline>` stroked in `color`, except legend swatches (the only
 /// horizontal ones in these tests).
 fn data_lines(doc: &roxmltree::Document<'_>, color: &str) -> Vec<Vec<(f64, f64)>> {
@@ -323,11 +335,7 @@ fn confusion_cells_show_counts_and_row_shares() {
     ] {
         assert!(t.iter().any(|s| s == want), "missing `{want}` in {t:?}");
     }
-    assert!(
-        t.iter()
-            .any(|s| s.starts_with("Accuracy 80.0 % (16 of 20)")),
-        "{t:?}"
-    );
+    assert_some_text(&t, |s| s.starts_with("Accuracy 80.0 % (16 of 20)"));
 }
 
 #[test]
@@ -339,11 +347,7 @@ fn histogram_draws_one_bar_per_non_empty_bin_and_group() {
         .into();
     let svg = chart.to_svg(ChartSize::default()).unwrap();
     let doc = parse(&svg);
-    let filled = |color: &str| {
-        doc.descendants()
-            .filter(|n| n.has_tag_name("rect") && n.attribute("fill") == Some(color))
-            .count()
-    };
+    let filled = |color: &str| count_filled(&doc, "rect", color);
     // Each group also has one legend swatch.
     assert_eq!(filled("#0072B2"), 2 + 1);
     assert_eq!(filled("#D55E00"), 1 + 1);
@@ -413,10 +417,7 @@ fn data_outside_a_fixed_range_is_cut_off_not_squashed_onto_the_border() {
     .into();
     let svg = chart.to_svg(ChartSize::new(600, 400)).unwrap();
     let doc = parse(&svg);
-    let markers = doc
-        .descendants()
-        .filter(|n| n.has_tag_name("circle") && n.attribute("fill") == Some("#0072B2"))
-        .count();
+    let markers = count_filled(&doc, "circle", "#0072B2");
     assert_eq!(
         markers,
         4 + 1,
@@ -433,11 +434,9 @@ fn data_outside_a_fixed_range_is_cut_off_not_squashed_onto_the_border() {
         "line should end where it leaves the plot, x = {end_x_m}"
     );
     let t = texts(&doc);
-    assert!(
-        t.iter()
-            .any(|s| s.contains("outside the fixed axis ranges not shown")),
-        "{t:?}"
-    );
+    assert_some_text(&t, |s| {
+        s.contains("outside the fixed axis ranges not shown")
+    });
 }
 
 #[test]

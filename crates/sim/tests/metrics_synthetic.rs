@@ -27,7 +27,7 @@ fn footprint() -> VehicleFootprint {
     VehicleFootprint {
         length_m: 4.6,
         width_m: 1.8,
-        cg_to_front_m: 2.0,
+        cg_to_front_bumper_m: 2.0,
     }
 }
 

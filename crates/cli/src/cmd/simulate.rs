@@ -68,8 +68,10 @@ pub struct SimulateArgs {
     /// Also write the metrics as JSON here.
     #[arg(long)]
     metrics: Option<PathBuf>,
-    /// The personalized controller's calibration: a TOML file with every field of steerfeel-core's
-    /// `Calibration`, in physical units (default: computed from the vehicle's parameters).
+    /// The personalized controller's calibration: a TOML file with every section and key of
+    /// steerfeel-core's `Calibration`, in physical units; an unknown or missing one is refused by
+    /// name (`steerfeel vehicle calibration` writes a complete file to start from). Default:
+    /// computed from the vehicle's parameters.
     #[arg(long)]
     calibration: Option<PathBuf>,
     /// A trained recognition model (from `steerfeel train`): the online recognizer then picks the

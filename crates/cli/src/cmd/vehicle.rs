@@ -1,16 +1,27 @@
 //! `steerfeel vehicle info`: mass, axle distances, understeer gradient, characteristic or critical
-//! speed, and stability.
+//! speed, and stability. `steerfeel vehicle calibration`: the personalized controller's complete
+//! default calibration for a vehicle, as the TOML `simulate --calibration` reads.
 
 use anyhow::Result;
 use clap::{Args, Subcommand};
 use serde::Serialize;
-use steerfeel_core::SingleTrack;
-use steerfeel_sim::vehicle::VehicleParams;
+use std::path::PathBuf;
+use steerfeel_core::{Calibration, SingleTrack};
+use steerfeel_io::write_atomic;
+use steerfeel_sim::controller::personalized::core_vehicle_parameters;
+use steerfeel_sim::eps::EpsParams;
+use steerfeel_sim::plant::PlantConfig;
+use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
 const EXAMPLES: &str = "Examples:
   steerfeel vehicle info
   steerfeel vehicle info --vehicle paper-as-printed --json
   steerfeel vehicle info --vehicle my-car.toml";
+
+const CALIBRATION_EXAMPLES: &str = "Examples:
+  steerfeel vehicle calibration --out cal.toml
+  steerfeel vehicle calibration --vehicle rav4-2017 --out rav4.toml
+  steerfeel simulate --scenario dlc --controller personalized --calibration cal.toml --out run.csv";
 
 /// Vehicle subcommands.
 #[derive(Subcommand)]
@@ -18,6 +29,22 @@ pub enum VehicleCommand {
     /// Print a vehicle's handling figures.
     #[command(after_help = EXAMPLES)]
     Info(InfoArgs),
+    /// Write the personalized controller's default calibration for a vehicle (every section and
+    /// key, in physical units): the starting point of a calibration file. A calibration file must
+    /// be complete; an unknown or missing section or key is refused by name.
+    #[command(after_help = CALIBRATION_EXAMPLES)]
+    Calibration(CalibrationArgs),
+}
+
+/// Arguments of `vehicle calibration`.
+#[derive(Args)]
+pub struct CalibrationArgs {
+    /// A preset (paper, paper-as-printed, rav4-2017) or a TOML file.
+    #[arg(long, default_value = "paper")]
+    vehicle: String,
+    /// Write the TOML here instead of printing it.
+    #[arg(long)]
+    out: Option<PathBuf>,
 }
 
 /// Arguments of `vehicle info`.
@@ -49,7 +76,33 @@ struct VehicleInfo {
 pub fn run(cmd: VehicleCommand) -> Result<()> {
     match cmd {
         VehicleCommand::Info(args) => info(&args),
+        VehicleCommand::Calibration(args) => calibration(&args),
     }
+}
+
+fn calibration(args: &CalibrationArgs) -> Result<()> {
+    let plant = PlantConfig {
+        vehicle: VehicleParams::from_name_or_file(&args.vehicle)?,
+        eps: EpsParams::default(),
+        road: RoadSurface::DRY,
+    };
+    let cal = Calibration::for_vehicle(&core_vehicle_parameters(&plant));
+    if let Err(e) = cal.validate() {
+        anyhow::bail!(
+            "vehicle `{}` has no valid default calibration: {e}",
+            plant.vehicle.name
+        );
+    }
+    let text = format!(
+        "# steerfeel-core calibration, the default for vehicle `{}`.\n{}",
+        plant.vehicle.name,
+        toml::to_string(&cal)?
+    );
+    match &args.out {
+        Some(path) => write_atomic(path, text.as_bytes())?,
+        None => print!("{text}"),
+    }
+    Ok(())
 }
 
 fn info(args: &InfoArgs) -> Result<()> {

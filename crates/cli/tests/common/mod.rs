@@ -1,4 +1,5 @@
-//! Helpers shared by the CLI tests: run the binary, a fresh scratch directory, output as text.
+//! Helpers shared by the CLI tests: run the binary (and its common commands), a fresh scratch
+//! directory, output as text.
 #![allow(dead_code)] // each test binary uses its own subset
 
 use std::path::{Path, PathBuf};
@@ -10,6 +11,27 @@ pub fn steerfeel(args: &[&str]) -> Output {
         .args(args)
         .output()
         .expect("the binary runs")
+}
+
+/// Runs `steerfeel simulate --scenario return` followed by `args`.
+pub fn simulate_return(args: &[&str]) -> Output {
+    let mut all = vec!["simulate", "--scenario", "return"];
+    all.extend_from_slice(args);
+    steerfeel(&all)
+}
+
+/// Runs `steerfeel train --logs <logs> --out <out>`, with `--report <report>` when given.
+pub fn train(logs: &Path, out: &Path, report: Option<&Path>) -> Output {
+    let mut args = vec!["train", "--logs", path_str(logs), "--out", path_str(out)];
+    if let Some(report) = report {
+        args.extend(["--report", path_str(report)]);
+    }
+    steerfeel(&args)
+}
+
+/// A path as an argument (the test paths are UTF-8).
+pub fn path_str(p: &Path) -> &str {
+    p.to_str().expect("UTF-8 path")
 }
 
 /// A fresh, empty directory under the system temp dir, unique to this process and `name`.

@@ -29,8 +29,8 @@ pub fn footprint_contains(fp: &VehicleFootprint, x: f64, y: f64, yaw: f64, cone:
     // Cone in body axes.
     let along = c * dx + s * dy;
     let across = -s * dx + c * dy;
-    let front = fp.cg_to_front_m;
-    let rear = fp.length_m - fp.cg_to_front_m;
+    let front = fp.cg_to_front_bumper_m;
+    let rear = fp.length_m - fp.cg_to_front_bumper_m;
     along <= front && along >= -rear && across.abs() <= 0.5 * fp.width_m
 }
 

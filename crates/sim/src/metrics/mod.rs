@@ -37,7 +37,7 @@ pub struct VehicleFootprint {
     /// Overall width (mirrors folded).
     pub width_m: f64,
     /// From the CG forward to the front bumper.
-    pub cg_to_front_m: f64,
+    pub cg_to_front_bumper_m: f64,
 }
 
 impl VehicleFootprint {
@@ -53,7 +53,7 @@ impl VehicleFootprint {
         VehicleFootprint {
             length_m: lf_m + lr_m + front_overhang_m + rear_overhang_m,
             width_m,
-            cg_to_front_m: lf_m + front_overhang_m,
+            cg_to_front_bumper_m: lf_m + front_overhang_m,
         }
     }
 
@@ -62,14 +62,14 @@ impl VehicleFootprint {
         for (v, name) in [
             (self.length_m, "length_m"),
             (self.width_m, "width_m"),
-            (self.cg_to_front_m, "cg_to_front_m"),
+            (self.cg_to_front_bumper_m, "cg_to_front_bumper_m"),
         ] {
             if !v.is_finite() || v <= 0.0 {
                 return Err(MetricsError::InvalidFootprint(name));
             }
         }
-        if self.cg_to_front_m >= self.length_m {
-            return Err(MetricsError::InvalidFootprint("cg_to_front_m"));
+        if self.cg_to_front_bumper_m >= self.length_m {
+            return Err(MetricsError::InvalidFootprint("cg_to_front_bumper_m"));
         }
         Ok(())
     }

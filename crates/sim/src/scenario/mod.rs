@@ -136,6 +136,34 @@ pub struct Scenario {
 }
 
 impl Scenario {
+    /// A steering-robot test at constant speed on an open road, straight ahead at the start: the
+    /// base the robot scenarios fill in (name, description, duration and analysis window).
+    pub(crate) fn robot_cruise(
+        kind: ScenarioKind,
+        speed_mps: f64,
+        profile: AngleProfile,
+        release_at_s: Option<f64>,
+    ) -> Self {
+        Self {
+            kind,
+            name: String::new(),
+            description: String::new(),
+            duration_s: profile.end_time_s(),
+            initial_speed_mps: speed_mps,
+            speed_control: SpeedControl::Cruise { speed_mps },
+            initial_steering_wheel_angle_rad: 0.0,
+            initial_pose: Pose::default(),
+            path: None,
+            cones: Vec::new(),
+            driver: DriverSpec::Robot {
+                profile,
+                release_at_s,
+            },
+            analysis_start_s: 0.0,
+            analysis_end_s: 0.0,
+        }
+    }
+
     /// Builds the driver this scenario describes. `style` only matters for the path-following
     /// driver (its latent parameters); `seed` seeds its steering noise. A path-following driver
     /// without a path (which the builders never produce) falls back to hands off.

@@ -78,25 +78,15 @@ pub fn on_center_robot(
     };
     let kph = (speed_mps * 3.6).round();
     Ok(Scenario {
-        kind: ScenarioKind::OnCenter,
         name: format!("on-center-robot-{kph}kph"),
         description: format!(
             "on-center weave, robot: {:.1} deg at {frequency_hz} Hz, {kph} km/h",
             amplitude.to_degrees()
         ),
         duration_s: profile.end_time_s() + 0.5,
-        initial_speed_mps: speed_mps,
-        speed_control: SpeedControl::Cruise { speed_mps },
-        initial_steering_wheel_angle_rad: 0.0,
-        initial_pose: Pose::default(),
-        path: None,
-        cones: Vec::new(),
-        driver: DriverSpec::Robot {
-            profile,
-            release_at_s: None,
-        },
         analysis_start_s: SETTLE_S + period,
         analysis_end_s: SETTLE_S + period * (ON_CENTER_CYCLES + 1) as f64,
+        ..Scenario::robot_cruise(ScenarioKind::OnCenter, speed_mps, profile, None)
     })
 }
 

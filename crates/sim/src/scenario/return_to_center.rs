@@ -2,7 +2,7 @@
 //! the wheel returns hands off. Standard cases: 90 deg at 35 km/h, and from near lock at
 //! 10 km/h.
 
-use super::{check_range, DriverSpec, Pose, Scenario, ScenarioError, ScenarioKind, SpeedControl};
+use super::{check_range, Scenario, ScenarioError, ScenarioKind};
 use crate::driver::{AngleProfile, ProfileSegment};
 
 /// Standard speed of the 90 deg case, 35 km/h.
@@ -45,24 +45,14 @@ pub fn return_to_center(speed_mps: f64, angle_rad: f64) -> Result<Scenario, Scen
     let kph = (v * 3.6).round();
     let deg = a.to_degrees().round();
     Ok(Scenario {
-        kind: ScenarioKind::Return,
         name: format!("return-{deg}deg-{kph}kph"),
         description: format!(
             "return-to-center: hold {deg} deg at {kph} km/h, release at {release} s, hands off"
         ),
         duration_s: release + RETURN_OBSERVE_S,
-        initial_speed_mps: v,
-        speed_control: SpeedControl::Cruise { speed_mps: v },
-        initial_steering_wheel_angle_rad: 0.0,
-        initial_pose: Pose::default(),
-        path: None,
-        cones: Vec::new(),
-        driver: DriverSpec::Robot {
-            profile,
-            release_at_s: Some(release),
-        },
         analysis_start_s: release,
         analysis_end_s: f64::INFINITY,
+        ..Scenario::robot_cruise(ScenarioKind::Return, v, profile, Some(release))
     })
 }
 

@@ -5,7 +5,7 @@
 //! crossings in the middle of the full sweeps happen at peak rate, one in each direction; the
 //! static hysteresis is read there.
 
-use super::{check_range, DriverSpec, Pose, Scenario, ScenarioKind, SpeedControl};
+use super::{check_range, Scenario, ScenarioKind};
 use crate::driver::{AngleProfile, ProfileSegment};
 
 /// Peak steering-wheel angle.
@@ -47,23 +47,13 @@ pub fn static_steering(speed_mps: f64) -> Result<Scenario, super::ScenarioError>
     };
     let kph = (v * 3.6).round();
     Ok(Scenario {
-        kind: ScenarioKind::Static,
         name: format!("static-{kph}kph"),
         description: format!(
             "static steering at {kph} km/h: robot sweeps 0 -> +360 -> -360 -> +360 -> 0 deg"
         ),
         duration_s: profile.end_time_s(),
-        initial_speed_mps: v,
-        speed_control: SpeedControl::Cruise { speed_mps: v },
-        initial_steering_wheel_angle_rad: 0.0,
-        initial_pose: Pose::default(),
-        path: None,
-        cones: Vec::new(),
-        driver: DriverSpec::Robot {
-            profile,
-            release_at_s: None,
-        },
         analysis_start_s: STATIC_SETTLE_S,
         analysis_end_s: f64::INFINITY,
+        ..Scenario::robot_cruise(ScenarioKind::Static, v, profile, None)
     })
 }
