@@ -9,6 +9,7 @@ pub mod eps;
 pub mod margin_sweep;
 pub mod metrics;
 pub mod plant;
+pub mod plant_variation;
 pub mod population;
 pub mod runner;
 pub mod scenario;

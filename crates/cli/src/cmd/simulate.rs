@@ -15,6 +15,7 @@ use steerfeel_sim::controller::{
 use steerfeel_sim::driver::style_params::StyleParams;
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::plant::PlantConfig;
+use steerfeel_sim::plant_variation::PlantVariation;
 use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
 use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
 use steerfeel_sim::trace::{trace_to_csv, CsvColumns};
@@ -29,7 +30,9 @@ const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv
   steerfeel simulate --scenario on-center --controller personalized --tracker mpc --out oc.csv
   steerfeel simulate --scenario on-center --controller personalized --style conservative \\
-      --out oc.csv --plot plots";
+      --out oc.csv --plot plots
+  steerfeel simulate --scenario dlc --controller personalized --plant-variation mass=1.2,tire_stiffness=0.8 \\
+      --out heavy.csv";
 
 /// Arguments of `simulate`.
 #[derive(Args)]
@@ -74,6 +77,11 @@ pub struct SimulateArgs {
     /// computed from the vehicle's parameters.
     #[arg(long)]
     calibration: Option<PathBuf>,
+    /// Scale plant parameters while every controller keeps its nominal calibration (computed from
+    /// the unscaled vehicle): KEY=FACTOR[,KEY=FACTOR...], factors finite and > 0. Keys:
+    /// tire_stiffness, column_friction, mass, yaw_inertia, steering_ratio.
+    #[arg(long, value_name = "KEY=FACTOR[,...]")]
+    plant_variation: Option<PlantVariation>,
     /// A trained recognition model (from `steerfeel train`): the online recognizer then picks the
     /// personalized controller's style from the driving, starting from `--style`.
     #[arg(long)]
@@ -134,13 +142,22 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             );
         }
     }
+    // The controllers are calibrated for the nominal plant; the run drives the varied one.
+    let nominal_plant = PlantConfig {
+        vehicle,
+        eps: EpsParams::default(),
+        road: RoadSurface { mu: args.mu },
+    };
+    let plant = match &args.plant_variation {
+        Some(variation) => {
+            eprintln!("plant variation: {variation} (controllers keep the nominal calibration)");
+            variation.apply(&nominal_plant)
+        }
+        None => nominal_plant.clone(),
+    };
     let spec = RunSpec {
         scenario,
-        plant: PlantConfig {
-            vehicle,
-            eps: EpsParams::default(),
-            road: RoadSurface { mu: args.mu },
-        },
+        plant,
         style,
         seed: args.seed,
         log_rate_hz: args.log_rate_hz,
@@ -156,14 +173,14 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     }
     let calibration = match &args.calibration {
         Some(path) => load_calibration(path)?,
-        None => Calibration::for_vehicle(&core_vehicle_parameters(&spec.plant)),
+        None => Calibration::for_vehicle(&core_vehicle_parameters(&nominal_plant)),
     };
     if args.controller == ControllerArg::Personalized {
         match &args.calibration {
             Some(path) => eprintln!("calibration: {}", path.display()),
             None => eprintln!(
                 "calibration: default for vehicle `{}`",
-                spec.plant.vehicle.name
+                nominal_plant.vehicle.name
             ),
         }
     }
@@ -211,7 +228,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             (ControllerArg::Personalized, TrackerArg::Mpc) => (
                 Box::new(PersonalizedMpcController::with_calibration(
                     &calibration,
-                    &spec.plant,
+                    &nominal_plant,
                     feel_style,
                 )?),
                 CsvColumns::WithFeelSignals,

@@ -1,0 +1,68 @@
+//! The plant parameters a variation can scale, and what each scales.
+
+use super::error::PlantVariationError;
+use crate::plant::PlantConfig;
+use std::str::FromStr;
+
+/// A plant parameter (or group) that a variation scales.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VariationKey {
+    /// Both axles' cornering stiffness.
+    TireStiffness,
+    /// The column and rack friction.
+    ColumnFriction,
+    /// Vehicle mass (the yaw inertia is a key of its own).
+    Mass,
+    /// Yaw moment of inertia.
+    YawInertia,
+    /// Overall steering ratio.
+    SteeringRatio,
+}
+
+impl VariationKey {
+    /// Every key, in the order `--help` lists them.
+    pub const ALL: [VariationKey; 5] = [
+        VariationKey::TireStiffness,
+        VariationKey::ColumnFriction,
+        VariationKey::Mass,
+        VariationKey::YawInertia,
+        VariationKey::SteeringRatio,
+    ];
+
+    /// The key as written on the command line.
+    pub const fn name(self) -> &'static str {
+        match self {
+            VariationKey::TireStiffness => "tire_stiffness",
+            VariationKey::ColumnFriction => "column_friction",
+            VariationKey::Mass => "mass",
+            VariationKey::YawInertia => "yaw_inertia",
+            VariationKey::SteeringRatio => "steering_ratio",
+        }
+    }
+
+    /// Multiplies this key's parameters of `plant` by `factor`.
+    pub(super) fn scale(self, plant: &mut PlantConfig, factor: f64) {
+        let v = &mut plant.vehicle;
+        match self {
+            VariationKey::TireStiffness => {
+                v.front_cornering_stiffness_n_per_rad *= factor;
+                v.rear_cornering_stiffness_n_per_rad *= factor;
+            }
+            VariationKey::ColumnFriction => plant.eps.coulomb_friction_nm *= factor,
+            VariationKey::Mass => v.mass_kg *= factor,
+            VariationKey::YawInertia => v.yaw_inertia_kg_m2 *= factor,
+            VariationKey::SteeringRatio => v.steering_ratio *= factor,
+        }
+    }
+}
+
+impl FromStr for VariationKey {
+    type Err = PlantVariationError;
+
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        VariationKey::ALL
+            .into_iter()
+            .find(|k| k.name() == text)
+            .ok_or_else(|| PlantVariationError::unknown(text))
+    }
+}
