@@ -4,6 +4,7 @@ use clap::ValueEnum;
 use steerfeel_core::recognizer::RecognizerMode;
 use steerfeel_core::Style;
 use steerfeel_sim::scenario::ScenarioKind;
+use steerfeel_sim::sensors::SensorMode;
 
 /// A driving style.
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -71,6 +72,35 @@ impl From<ModeArg> for RecognizerMode {
     }
 }
 
+/// What the ECU measures of the plant.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SensorsArg {
+    /// Measured signals: torque 0.01 Nm steps + 0.02 Nm rms noise; angle 0.1 deg, rate 1 deg/s
+    /// steps; speed, yaw rate (0.244 deg/s steps, 0.1 deg/s bias) and lateral acceleration
+    /// (0.13 m/s^2 rms noise, 0.05 m/s^2 bias) on a 50 Hz bus with 5 ms latency.
+    Realistic,
+    /// The plant's exact state every millisecond.
+    Ideal,
+}
+
+impl From<SensorsArg> for SensorMode {
+    fn from(s: SensorsArg) -> SensorMode {
+        match s {
+            SensorsArg::Realistic => SensorMode::Realistic,
+            SensorsArg::Ideal => SensorMode::Ideal,
+        }
+    }
+}
+
+impl From<SensorMode> for SensorsArg {
+    fn from(s: SensorMode) -> SensorsArg {
+        match s {
+            SensorMode::Realistic => SensorsArg::Realistic,
+            SensorMode::Ideal => SensorsArg::Ideal,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -84,6 +114,10 @@ mod tests {
         for k in ScenarioArg::value_variants() {
             let name = k.to_possible_value().map(|v| v.get_name().to_string());
             assert_eq!(name.as_deref(), Some(ScenarioKind::from(*k).name()));
+        }
+        for m in SensorsArg::value_variants() {
+            let name = m.to_possible_value().map(|v| v.get_name().to_string());
+            assert_eq!(name.as_deref(), Some(SensorMode::from(*m).name()));
         }
     }
 }

@@ -142,6 +142,7 @@ fn a_calibration_file_drives_the_controller_and_a_bad_one_is_refused() {
         style,
         seed: 1,
         log_rate_hz: 100.0,
+        sensors: steerfeel_sim::sensors::SensorConfig::default(),
     };
     let mut ctrl = PersonalizedController::new(&light, Style::Normal).unwrap();
     let trace = steerfeel_sim::runner::run_scenario(&spec, &mut ctrl)

@@ -152,6 +152,7 @@ pub fn run_spec(key: &RunKey, seed: u64) -> Result<RunSpec, ScenarioError> {
         style,
         seed,
         log_rate_hz: LOG_RATE_HZ,
+        sensors: steerfeel_sim::sensors::SensorConfig::default(),
     })
 }
 

@@ -49,6 +49,7 @@ fn recorded_sensors_of(
         style,
         seed: 1,
         log_rate_hz: 1000.0,
+        sensors: steerfeel_sim::sensors::SensorConfig::default(),
     };
     let run = run_scenario(&spec, controller).expect("run");
     run.trace

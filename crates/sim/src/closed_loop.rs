@@ -5,6 +5,7 @@ use crate::controller::{EcuSensors, EpsController, FeelSignals};
 use crate::driver::{Driver, DriverObservation};
 use crate::plant::{Plant, PlantInput};
 pub use crate::scenario::SpeedControl;
+use crate::sensors::SensorModel;
 use crate::trace::{Sample, Trace};
 
 /// The controller and plant rate.
@@ -31,22 +32,35 @@ pub struct ClosedLoop<'a> {
     controller: &'a mut dyn EpsController,
     driver: &'a mut dyn Driver,
     time_s: f64,
+    sensor_model: SensorModel,
+    /// What the ECU reads in the next step.
     sensors: EcuSensors,
 }
 
 impl<'a> ClosedLoop<'a> {
-    /// Couples a plant, a controller and a driver.
+    /// Couples a plant, a controller and a driver; the ECU reads the plant's exact state.
     pub fn new(
         plant: Plant,
         controller: &'a mut dyn EpsController,
         driver: &'a mut dyn Driver,
     ) -> Self {
-        let sensors = sensors_of(&plant);
+        ClosedLoop::with_sensors(plant, controller, driver, SensorModel::ideal())
+    }
+
+    /// Couples a plant, a controller and a driver; the ECU reads the plant through `sensor_model`.
+    pub fn with_sensors(
+        plant: Plant,
+        controller: &'a mut dyn EpsController,
+        driver: &'a mut dyn Driver,
+        mut sensor_model: SensorModel,
+    ) -> Self {
+        let sensors = sensor_model.read(&sensors_of(&plant));
         ClosedLoop {
             plant,
             controller,
             driver,
             time_s: 0.0,
+            sensor_model,
             sensors,
         }
     }
@@ -61,7 +75,8 @@ impl<'a> ClosedLoop<'a> {
         let obs = observation_of(&self.plant, self.time_s);
         let cmd = self.driver.step(&obs, STEP_S);
         // The ECU reads the sensors sampled at the end of the previous step.
-        let ecu = self.controller.step(&self.sensors);
+        let given = self.sensors;
+        let ecu = self.controller.step(&given);
         let accel = match speed_control {
             SpeedControl::Cruise { speed_mps } => {
                 CRUISE_GAIN_PER_S * (speed_mps - self.plant.state().body.vx_mps)
@@ -75,8 +90,10 @@ impl<'a> ClosedLoop<'a> {
         };
         self.plant.step(&input, STEP_S);
         self.time_s += STEP_S;
-        self.sensors = sensors_of(&self.plant);
-        sample_of(&self.plant, self.time_s, input.hand_torque_nm, &ecu.signals)
+        self.sensors = self.sensor_model.read(&sensors_of(&self.plant));
+        let mut row = sample_of(&self.plant, self.time_s, input.hand_torque_nm, &ecu.signals);
+        log_ecu(&mut row, &given, ecu.assist_torque_nm);
+        row
     }
 
     /// Runs for the whole duration and returns the logged trace (the first row is t = 0).
@@ -117,7 +134,25 @@ fn sample_of(plant: &Plant, time_s: f64, hand_torque_nm: f64, signals: &FeelSign
         intensity_mps2: signals.intensity_mps2,
         intended_torque_nm: signals.intended_torque_nm,
         target_steering_wheel_angle_rad: signals.target_steering_wheel_angle_rad,
+        ecu_torsion_bar_torque_nm: f64::NAN,
+        ecu_steering_wheel_angle_rad: f64::NAN,
+        ecu_steering_wheel_rate_radps: f64::NAN,
+        ecu_speed_mps: f64::NAN,
+        ecu_lateral_accel_mps2: f64::NAN,
+        ecu_yaw_rate_radps: f64::NAN,
+        assist_command_nm: f64::NAN,
     }
+}
+
+/// Logs what the controller was given in a step and what it commanded.
+fn log_ecu(row: &mut Sample, given: &EcuSensors, assist_command_nm: f64) {
+    row.ecu_torsion_bar_torque_nm = given.torsion_bar_torque_nm;
+    row.ecu_steering_wheel_angle_rad = given.steering_wheel_angle_rad;
+    row.ecu_steering_wheel_rate_radps = given.steering_wheel_rate_radps;
+    row.ecu_speed_mps = given.speed_mps;
+    row.ecu_lateral_accel_mps2 = given.lateral_accel_mps2;
+    row.ecu_yaw_rate_radps = given.yaw_rate_radps;
+    row.assist_command_nm = assist_command_nm;
 }
 
 /// A plant input must be finite: a driver or controller that returns NaN gets zero instead, and
@@ -130,7 +165,7 @@ fn sanitize(x: f64) -> f64 {
     }
 }
 
-/// What the ECU's sensors read from the plant.
+/// The plant's true values of the ECU's signals (what ideal sensors read).
 pub fn sensors_of(plant: &Plant) -> EcuSensors {
     let s = plant.state();
     let o = plant.output();

@@ -110,6 +110,7 @@ pub fn compare_one(
         style: driver,
         seed: 1,
         log_rate_hz: 1000.0,
+        sensors: crate::sensors::SensorConfig::default(),
     };
     let (result, times, (fallbacks, faults)) = match tracker {
         Tracker::Pid => {

@@ -12,6 +12,7 @@ pub mod plant;
 pub mod population;
 pub mod runner;
 pub mod scenario;
+pub mod sensors;
 pub mod trace;
 pub mod tune_report;
 pub mod validation;

@@ -132,6 +132,7 @@ fn drive_one(
         style: *params,
         seed: seed.wrapping_mul(1000).wrapping_add(i as u64),
         log_rate_hz: POPULATION_LOG_RATE_HZ,
+        sensors: crate::sensors::SensorConfig::default(),
     };
     let mut controller = BaselineController::default();
     let result = run_scenario(&spec, &mut controller)

@@ -8,6 +8,7 @@ use crate::driver::style_params::StyleParams;
 use crate::metrics::{self, MetricsError, RunMetrics, VehicleFootprint};
 use crate::plant::{Plant, PlantConfig};
 use crate::scenario::Scenario;
+use crate::sensors::{SensorConfig, SensorConfigError, SensorModel};
 use crate::trace::Trace;
 use crate::vehicle::VehicleParams;
 use steerfeel_core::SingleTrack;
@@ -24,8 +25,10 @@ pub struct RunSpec {
     pub plant: PlantConfig,
     /// The driver's latent style (the path-following driver uses it).
     pub style: StyleParams,
-    /// Seed of the driver's noise.
+    /// Seed of the driver's noise; the sensor noise draws from its own stream of the same seed.
     pub seed: u64,
+    /// What the ECU measures of the plant.
+    pub sensors: SensorConfig,
     /// Logging rate, at most the 1 kHz step rate.
     pub log_rate_hz: f64,
 }
@@ -45,6 +48,9 @@ pub enum RunError {
     /// The logging rate is not in (0, 1000] Hz.
     #[error("log rate must be in (0, 1000] Hz, got {0}")]
     LogRate(f64),
+    /// The sensor configuration is invalid.
+    #[error("sensors: {0}")]
+    Sensors(#[from] SensorConfigError),
     /// The metrics could not be computed.
     #[error("metrics: {0}")]
     Metrics(#[from] MetricsError),
@@ -101,7 +107,8 @@ pub fn run_scenario(
         speed_control: sc.speed_control,
         log_every_steps: ((1.0 / spec.log_rate_hz) / STEP_S).round().max(1.0) as usize,
     };
-    let trace = ClosedLoop::new(plant, controller, driver.as_mut()).run(&options);
+    let sensors = SensorModel::new(spec.sensors, spec.seed)?;
+    let trace = ClosedLoop::with_sensors(plant, controller, driver.as_mut(), sensors).run(&options);
     let metrics = metrics::compute(sc, &trace, &footprint(&spec.plant.vehicle))?;
     Ok(RunResult { trace, metrics })
 }

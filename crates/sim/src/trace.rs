@@ -37,12 +37,39 @@ pub struct Sample {
     pub intended_torque_nm: f64,
     /// Personalized controller: target steering-wheel angle (NaN for other controllers).
     pub target_steering_wheel_angle_rad: f64,
+    /// What the controller was given as `torsion_bar_torque_nm` in the step that ended here (NaN at t = 0).
+    pub ecu_torsion_bar_torque_nm: f64,
+    /// What the controller was given as `steering_wheel_angle_rad` (NaN at t = 0).
+    pub ecu_steering_wheel_angle_rad: f64,
+    /// What the controller was given as `steering_wheel_rate_radps` (NaN at t = 0).
+    pub ecu_steering_wheel_rate_radps: f64,
+    /// What the controller was given as `speed_mps` (NaN at t = 0).
+    pub ecu_speed_mps: f64,
+    /// What the controller was given as `lateral_accel_mps2` (NaN at t = 0).
+    pub ecu_lateral_accel_mps2: f64,
+    /// What the controller was given as `yaw_rate_radps` (NaN at t = 0).
+    pub ecu_yaw_rate_radps: f64,
+    /// The controller's assist command in that step, before the motor lag and saturation that
+    /// make `assist_torque_nm` (NaN at t = 0).
+    pub assist_command_nm: f64,
 }
 
 /// A whole run, at the logging rate.
 pub type Trace = Vec<Sample>;
 
-/// Which columns a CSV of a trace carries.
+/// The ECU columns every CSV ends with: the controller's inputs as it was given them, and its
+/// command.
+const ECU_COLUMNS: [&str; 7] = [
+    "ecu_torsion_bar_torque_nm",
+    "ecu_steering_wheel_angle_rad",
+    "ecu_steering_wheel_rate_radps",
+    "ecu_speed_mps",
+    "ecu_lateral_accel_mps2",
+    "ecu_yaw_rate_radps",
+    "assist_command_nm",
+];
+
+/// Which columns a CSV of a trace carries (the ECU columns always come last).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CsvColumns {
     /// The plant and driver columns only (conventional controllers).
@@ -100,16 +127,31 @@ impl Sample {
             self.target_steering_wheel_angle_rad,
         ]
     }
+
+    fn ecu_values(&self) -> [f64; 7] {
+        [
+            self.ecu_torsion_bar_torque_nm,
+            self.ecu_steering_wheel_angle_rad,
+            self.ecu_steering_wheel_rate_radps,
+            self.ecu_speed_mps,
+            self.ecu_lateral_accel_mps2,
+            self.ecu_yaw_rate_radps,
+            self.assist_command_nm,
+        ]
+    }
 }
 
-/// Renders a trace as CSV text: one header row, `time_s` first, six decimals (deterministic).
+/// Renders a trace as CSV text: one header row, `time_s` first, the plant and feel columns with
+/// six decimals, then the ECU columns with full round-trip precision (shortest `f64` text that
+/// parses back to the same bits), so a 1 kHz log replays the controller exactly. Deterministic.
 pub fn trace_to_csv(trace: &[Sample], columns: CsvColumns) -> String {
     use std::fmt::Write;
     let mut header: Vec<&str> = PLANT_COLUMNS.to_vec();
     if columns == CsvColumns::WithFeelSignals {
         header.extend(FEEL_COLUMNS);
     }
-    let mut out = String::with_capacity(trace.len() * 160 + 256);
+    header.extend(ECU_COLUMNS);
+    let mut out = String::with_capacity(trace.len() * 300 + 512);
     out.push_str(&header.join(","));
     out.push('\n');
     for row in trace {
@@ -127,6 +169,9 @@ pub fn trace_to_csv(trace: &[Sample], columns: CsvColumns) -> String {
             first = false;
             // Writing to a String cannot fail.
             let _ = write!(out, "{v:.6}");
+        }
+        for v in row.ecu_values() {
+            let _ = write!(out, ",{v}");
         }
         out.push('\n');
     }

@@ -69,6 +69,7 @@ fn run_with(
         style,
         seed: 1,
         log_rate_hz: 100.0,
+        sensors: steerfeel_sim::sensors::SensorConfig::default(),
     };
     run_scenario(&spec, controller).unwrap()
 }

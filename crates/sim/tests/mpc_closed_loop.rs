@@ -60,6 +60,7 @@ fn injected_solver_failure_falls_back_and_the_run_finishes() {
         style: driver,
         seed: 1,
         log_rate_hz: 100.0,
+        sensors: steerfeel_sim::sensors::SensorConfig::default(),
     };
     let result = run_scenario(&spec, &mut c).unwrap();
     let last = result.trace.last().unwrap();

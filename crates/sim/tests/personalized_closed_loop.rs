@@ -35,6 +35,7 @@ fn spec(kind: ScenarioKind, mu: f64, speed_mps: Option<f64>) -> RunSpec {
         style,
         seed: 1,
         log_rate_hz: 100.0,
+        sensors: steerfeel_sim::sensors::SensorConfig::default(),
     }
 }
 

@@ -57,6 +57,7 @@ fn first_event_switches_the_map_once_and_the_blend_is_gradual() {
         style: driver,
         seed: 1,
         log_rate_hz: 1000.0,
+        sensors: steerfeel_sim::sensors::SensorConfig::default(),
     };
     let inner = PersonalizedController::for_plant(&plant, Style::Conservative).unwrap();
     let mut c = RecognizingController::new(inner, always_aggressive(RecognizerMode::Once)).unwrap();

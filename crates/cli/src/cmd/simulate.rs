@@ -17,14 +17,16 @@ use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
 use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
+use steerfeel_sim::sensors::{SensorConfig, SensorMode};
 use steerfeel_sim::trace::{trace_to_csv, CsvColumns};
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
-use crate::args::{ModeArg, ScenarioArg, StyleArg};
+use crate::args::{ModeArg, ScenarioArg, SensorsArg, StyleArg};
 
 const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario dlc --out dlc.csv
   steerfeel simulate --scenario on-center --mu 0.5 --out oc.csv --metrics oc.json
+  steerfeel simulate --scenario on-center --sensors realistic --log-rate-hz 1000 --out oc.csv
   steerfeel simulate --scenario course --driver-style aggressive --seed 7 --out course.csv
   steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv
   steerfeel simulate --scenario on-center --controller personalized --tracker mpc --out oc.csv
@@ -88,6 +90,11 @@ pub struct SimulateArgs {
     /// Logging rate of the CSV in Hz (the loop always runs at 1 kHz).
     #[arg(long, default_value_t = 100.0)]
     log_rate_hz: f64,
+    /// What the ECU measures: realistic sensors (noise, resolution, bias, bus rate and latency;
+    /// figures in docs/plant.md) or the plant's exact state. The CSV's `ecu_` columns log what
+    /// the controller was given.
+    #[arg(long, value_enum, default_value_t = SensorsArg::from(SensorMode::default()))]
+    sensors: SensorsArg,
 }
 
 /// An EPS controller on the command line.
@@ -144,6 +151,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         style,
         seed: args.seed,
         log_rate_hz: args.log_rate_hz,
+        sensors: SensorConfig::for_mode(args.sensors.into()),
     };
     if args.controller == ControllerArg::Baseline
         && (args.style.is_some() || args.tracker != TrackerArg::Pid)

@@ -134,6 +134,7 @@ impl TestPlant {
             intensity_mps2: f64::NAN,
             intended_torque_nm: f64::NAN,
             target_steering_wheel_angle_rad: f64::NAN,
+            ..Sample::default()
         }
     }
 }
