@@ -35,7 +35,7 @@ impl BusSignal {
     /// every bus period (noise drawn from `rng`), frames arrive `latency_ms` later. Before the
     /// first frame arrives the ECU has the first frame's value (the bus was up before the run).
     pub fn read<R: RngCore + ?Sized>(&mut self, step: u64, truth: f64, rng: &mut R) -> f64 {
-        if step % u64::from(self.config.bus_period_ms.max(1)) == 0 {
+        if step.is_multiple_of(u64::from(self.config.bus_period_ms.max(1))) {
             let noise = if self.config.noise_rms > 0.0 {
                 self.config.noise_rms * crate::driver::noise::standard_normal(rng)
             } else {
@@ -58,5 +58,32 @@ impl BusSignal {
             self.in_flight.pop_front();
         }
         self.held.unwrap_or(truth)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::BusSignal;
+    use crate::sensors::config::ChassisSignalConfig;
+    use rand_chacha::ChaCha8Rng;
+    use rand_core::SeedableRng;
+
+    #[test]
+    fn frames_are_held_and_arrive_after_the_delay() {
+        let mut s = BusSignal::new(ChassisSignalConfig {
+            resolution: 0.0,
+            noise_rms: 0.0,
+            bias: 0.5,
+            bus_period_ms: 10,
+            latency_ms: 3,
+        });
+        let mut rng = ChaCha8Rng::seed_from_u64(0);
+        // The truth is the step number: the ECU sees the frame of step 10 k from step 10 k + 3.
+        let seen: Vec<f64> = (0..30).map(|k| s.read(k, k as f64, &mut rng)).collect();
+        assert_eq!(seen[0], 0.5);
+        assert_eq!(seen[12], 0.5);
+        assert_eq!(seen[13], 10.5);
+        assert_eq!(seen[22], 10.5);
+        assert_eq!(seen[23], 20.5);
     }
 }

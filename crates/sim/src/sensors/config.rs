@@ -180,3 +180,38 @@ impl Default for SensorConfig {
         SensorConfig::for_mode(SensorMode::default())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::SensorConfig;
+    use crate::sensors::error::SensorConfigError;
+
+    #[test]
+    fn the_presets_are_valid_and_bad_fields_are_named() {
+        assert_eq!(SensorConfig::realistic().validate(), Ok(()));
+        assert_eq!(SensorConfig::ideal().validate(), Ok(()));
+        let mut c = SensorConfig::realistic();
+        c.lateral_accel.noise_rms = -0.1;
+        assert_eq!(
+            c.validate(),
+            Err(SensorConfigError::Negative {
+                field: "lateral_accel.noise_rms",
+                value: -0.1
+            })
+        );
+        let mut c = SensorConfig::realistic();
+        c.speed.bus_period_ms = 0;
+        assert_eq!(
+            c.validate(),
+            Err(SensorConfigError::ZeroPeriod {
+                field: "speed.bus_period_ms"
+            })
+        );
+        let mut c = SensorConfig::realistic();
+        c.yaw_rate.bias = f64::NAN;
+        assert!(matches!(
+            c.validate(),
+            Err(SensorConfigError::NotFinite { .. })
+        ));
+    }
+}
