@@ -1,5 +1,6 @@
-//! `steerfeel-sim`: the plant and the world. Vehicle, tires, road, column EPS mechanics, driver
-//! models, scenarios and metrics. Deterministic and fixed-step: plain data in, time series out.
+//! `steerfeel-sim`: the plant and the world. Vehicle, tires, road, column EPS mechanics, the sensor
+//! model between the plant and the ECU, driver models, scenarios and metrics. Deterministic and
+//! fixed-step: plain data in, time series out.
 
 pub mod closed_loop;
 pub mod compare;
