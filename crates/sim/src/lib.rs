@@ -1,5 +1,6 @@
-//! `steerfeel-sim`: the plant and the world. Vehicle, tires, road, column EPS mechanics, driver
-//! models, scenarios and metrics. Deterministic and fixed-step: plain data in, time series out.
+//! `steerfeel-sim`: the plant and the world. Vehicle, tires, road, column EPS mechanics, the sensor
+//! model between the plant and the ECU, driver models, scenarios and metrics. Deterministic and
+//! fixed-step: plain data in, time series out.
 
 pub mod closed_loop;
 pub mod compare;
@@ -13,6 +14,7 @@ pub mod plant_variation;
 pub mod population;
 pub mod runner;
 pub mod scenario;
+pub mod sensors;
 pub mod trace;
 pub mod tune_report;
 pub mod validation;
