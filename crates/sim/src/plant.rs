@@ -377,4 +377,6 @@ fn axpy_all(s: &mut PlantState, k: &Rates, h: f64) {
     b.vy_mps += h * e.vy_mps;
     b.yaw_rate_radps += h * e.yaw_rate_radps;
     b.ax_mps2 += h * e.ax_mps2;
+    b.front_slip_angle_rad += h * e.front_slip_angle_rad;
+    b.rear_slip_angle_rad += h * e.rear_slip_angle_rad;
 }

@@ -155,7 +155,7 @@ fn simulate(vehicle: &VehicleParams, log: &ReplayLog, angle_offset_rad: f64) -> 
             let fm = (k as f64 + 0.5) / steps as f64;
             let f1 = (k as f64 + 1.0) / steps as f64;
             let v = |f: f64| log.speed_mps[i] + f * (log.speed_mps[i + 1] - log.speed_mps[i]);
-            // Speed is imposed: only the lateral and yaw states are integrated.
+            // Speed is imposed: only the lateral, yaw and tire-lag states are integrated.
             let rate = |st: &BodyState, f: f64| {
                 let mut st = *st;
                 st.vx_mps = v(f);
@@ -171,6 +171,16 @@ fn simulate(vehicle: &VehicleParams, log: &ReplayLog, angle_offset_rad: f64) -> 
                     + 2.0 * k2.yaw_rate_radps
                     + 2.0 * k3.yaw_rate_radps
                     + k4.yaw_rate_radps);
+            s.front_slip_angle_rad += h / 6.0
+                * (k1.front_slip_angle_rad
+                    + 2.0 * k2.front_slip_angle_rad
+                    + 2.0 * k3.front_slip_angle_rad
+                    + k4.front_slip_angle_rad);
+            s.rear_slip_angle_rad += h / 6.0
+                * (k1.rear_slip_angle_rad
+                    + 2.0 * k2.rear_slip_angle_rad
+                    + 2.0 * k3.rear_slip_angle_rad
+                    + k4.rear_slip_angle_rad);
             s.vx_mps = v(f1);
         }
         out.push(s.yaw_rate_radps);
@@ -182,6 +192,8 @@ fn lat_add(s: &BodyState, d: &BodyState, h: f64) -> BodyState {
     BodyState {
         vy_mps: s.vy_mps + h * d.vy_mps,
         yaw_rate_radps: s.yaw_rate_radps + h * d.yaw_rate_radps,
+        front_slip_angle_rad: s.front_slip_angle_rad + h * d.front_slip_angle_rad,
+        rear_slip_angle_rad: s.rear_slip_angle_rad + h * d.rear_slip_angle_rad,
         ..*s
     }
 }

@@ -5,6 +5,11 @@
 //! [`KINEMATIC_BLEND_END_MPS`] it blends smoothly into the kinematic (no-slip) bicycle, whose yaw rate
 //! is v tan(delta) / L: slip angles are undefined at standstill, and the dynamic equations would
 //! divide by zero and chatter there.
+//!
+//! Each axle's slip angle lags its steady-state (kinematic) value over the tires' relaxation
+//! length sigma: sigma d(alpha)/dt + u alpha = u alpha_ss, with u floored at
+//! [`SLIP_SPEED_FLOOR_MPS`]; the lagged angle drives the Fiala force. A zero relaxation length
+//! is the instantaneous tire.
 
 use super::params::{VehicleParams, GRAVITY_MPS2};
 use super::tire::fiala_force_from_tan_n;
@@ -19,8 +24,9 @@ pub const KINEMATIC_BLEND_END_MPS: f64 = 3.0;
 const KINEMATIC_TIME_CONSTANT_S: f64 = 0.02;
 /// Lag of the achieved longitudinal acceleration behind its command (drivetrain and brakes).
 const LONGITUDINAL_LAG_S: f64 = 0.25;
-/// Floor on the speed used in slip-angle formulas (the kinematic blend owns lower speeds).
-const SLIP_SPEED_FLOOR_MPS: f64 = 0.5;
+/// Floor on the speed used in slip-angle formulas and the tire lag (the kinematic blend owns
+/// lower speeds; at the floor, the lag's time constant is sigma / 0.5 m/s, 1 s for 0.5 m).
+pub const SLIP_SPEED_FLOOR_MPS: f64 = 0.5;
 
 /// The road surface under the car.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,6 +74,11 @@ pub struct BodyState {
     pub yaw_rate_radps: f64,
     /// Achieved longitudinal acceleration (a lagged, friction-limited command).
     pub ax_mps2: f64,
+    /// Front axle slip angle as the tires see it, lagging the kinematic one over the relaxation
+    /// length (unused, held, when the relaxation length is zero).
+    pub front_slip_angle_rad: f64,
+    /// Rear axle slip angle, as the front.
+    pub rear_slip_angle_rad: f64,
 }
 
 /// Time derivative of [`BodyState`] plus the forces behind it.
@@ -79,12 +90,55 @@ pub struct BodyRates {
     pub lateral_accel_mps2: f64,
     /// Front axle lateral force in the wheel frame, blended with its kinematic estimate.
     pub front_lateral_force_n: f64,
-    /// Front slip angle.
+    /// Front slip angle the force comes from (the lagged one when the tires relax).
     pub front_slip_angle_rad: f64,
     /// Weight of the dynamic model, 0 (kinematic) to 1 (dynamic).
     pub dynamic_weight: f64,
     /// sin of the road-wheel angle (computed here anyway; the kingpin jacking torque needs it).
     pub sin_road_wheel_angle: f64,
+}
+
+/// Largest slip angle whose tangent the tire force takes (86 deg, far past full sliding).
+const MAX_LAGGED_SLIP_RAD: f64 = 1.5;
+
+/// An axle's slip angle as its tires see it, and how fast it moves.
+struct RelaxedSlip {
+    /// The angle, when it was computed (always with relaxation; without, only on demand).
+    angle_rad: Option<f64>,
+    /// Its tangent, what the Fiala force needs.
+    tan: f64,
+    /// d/dt of the lagged angle (0 without relaxation: the state is then unused).
+    rate_radps: f64,
+}
+
+/// The lagged slip angle `lagged_rad` relaxing toward the steady-state one over
+/// `relaxation_length_m` at `speed_mps`: sigma d(alpha)/dt = u (alpha_ss - alpha). Without
+/// relaxation (zero length) the tire sees the steady-state slip itself, whose tangent
+/// `steady_tan` gives without the angle `steady_angle`.
+fn relaxed_slip(
+    steady_angle: impl FnOnce() -> f64,
+    steady_tan: impl FnOnce() -> f64,
+    lagged_rad: f64,
+    relaxation_length_m: f64,
+    speed_mps: f64,
+) -> RelaxedSlip {
+    if relaxation_length_m > 0.0 {
+        RelaxedSlip {
+            angle_rad: Some(lagged_rad),
+            // Beyond full sliding the force no longer depends on the angle; the clamp keeps the
+            // tangent finite and of the right sign for a car sliding sideways.
+            tan: lagged_rad
+                .clamp(-MAX_LAGGED_SLIP_RAD, MAX_LAGGED_SLIP_RAD)
+                .tan(),
+            rate_radps: speed_mps / relaxation_length_m * (steady_angle() - lagged_rad),
+        }
+    } else {
+        RelaxedSlip {
+            angle_rad: None,
+            tan: steady_tan(),
+            rate_radps: 0.0,
+        }
+    }
 }
 
 /// Smooth 0..1 weight of the dynamic model at a speed (C1 smoothstep).
@@ -120,19 +174,38 @@ pub fn body_rates(
     let vx_slip = vx.max(SLIP_SPEED_FLOOR_MPS);
     let w = dynamic_weight(vx);
 
-    // Dynamic bicycle. The tires need tan(slip angle): the rear slip angle is -atan(y), so its
-    // tangent is -y; the front one is delta - atan(y), whose tangent follows from the angle
-    // difference formula with tan(delta) from the sine and cosine already needed. Only the
-    // front slip angle itself (for the pneumatic trail) costs an atan.
+    // Dynamic bicycle. The tires need tan(slip angle). Without relaxation: the rear slip angle
+    // is -atan(y), so its tangent is -y; the front one is delta - atan(y), whose tangent follows
+    // from the angle difference formula with tan(delta) from the sine and cosine already needed,
+    // and only the front slip angle itself (for the pneumatic trail) costs an atan. With
+    // relaxation the lagged angles are states and their tangents cost a tan each.
     let (sin_d, cos_d) = delta.sin_cos();
     let tan_d = sin_d / cos_d;
     let y_f = (s.vy_mps + lf * s.yaw_rate_radps) / vx_slip;
     let y_r = (s.vy_mps - lr * s.yaw_rate_radps) / vx_slip;
-    let alpha_f = delta - y_f.atan();
-    let tan_alpha_f = (tan_d - y_f) / (1.0 + tan_d * y_f);
+    let front = relaxed_slip(
+        || delta - y_f.atan(),
+        || (tan_d - y_f) / (1.0 + tan_d * y_f),
+        s.front_slip_angle_rad,
+        p.front_relaxation_length_m,
+        vx_slip,
+    );
+    let rear = relaxed_slip(
+        || -y_r.atan(),
+        || -y_r,
+        s.rear_slip_angle_rad,
+        p.rear_relaxation_length_m,
+        vx_slip,
+    );
+    let alpha_f = front.angle_rad.unwrap_or_else(|| delta - y_f.atan());
     let cf = p.front_cornering_stiffness_n_per_rad;
-    let fyf = fiala_force_from_tan_n(tan_alpha_f, cf, road.mu, fz_f);
-    let fyr = fiala_force_from_tan_n(-y_r, p.rear_cornering_stiffness_n_per_rad, road.mu, fz_r);
+    let fyf = fiala_force_from_tan_n(front.tan, cf, road.mu, fz_f);
+    let fyr = fiala_force_from_tan_n(
+        rear.tan,
+        p.rear_cornering_stiffness_n_per_rad,
+        road.mu,
+        fz_r,
+    );
     let dvy_dyn = (fyf * cos_d + fyr) / m - vx * s.yaw_rate_radps;
     let dr_dyn = (lf * fyf * cos_d - lr * fyr) / p.yaw_inertia_kg_m2;
 
@@ -163,6 +236,8 @@ pub fn body_rates(
             vy_mps: dvy,
             yaw_rate_radps: dr,
             ax_mps2: dax,
+            front_slip_angle_rad: front.rate_radps,
+            rear_slip_angle_rad: rear.rate_radps,
         },
         lateral_accel_mps2: dvy + vx * s.yaw_rate_radps,
         front_lateral_force_n: w * fyf + (1.0 - w) * fyf_kin,

@@ -32,6 +32,23 @@ pub struct VehicleParams {
     pub length_m: f64,
     /// Road-wheel angle at the rack end stop.
     pub max_road_wheel_angle_rad: f64,
+    /// Front tires' lateral relaxation length: the distance rolled for the slip angle to reach
+    /// 63 % of a step (see `docs/plant.md`). 0 makes the tire respond instantaneously. May be left
+    /// out of a TOML file, then [`DEFAULT_RELAXATION_LENGTH_M`].
+    #[serde(default = "default_relaxation_length_m")]
+    pub front_relaxation_length_m: f64,
+    /// Rear tires' lateral relaxation length, as the front.
+    #[serde(default = "default_relaxation_length_m")]
+    pub rear_relaxation_length_m: f64,
+}
+
+/// Lateral relaxation length of every preset's tires, front and rear: the middle of the range
+/// 0.3-0.7 m Pacejka (*Tire and Vehicle Dynamics*) gives for passenger-car tires. No preset has
+/// per-axle tire data to tell the axles apart (`docs/plant.md`).
+pub const DEFAULT_RELAXATION_LENGTH_M: f64 = 0.5;
+
+fn default_relaxation_length_m() -> f64 {
+    DEFAULT_RELAXATION_LENGTH_M
 }
 
 /// A vehicle parameter that is missing, non-finite or out of its physical range.
@@ -80,6 +97,9 @@ pub enum VehicleError {
     Unknown(String),
 }
 
+/// Longest relaxation length accepted, about three times the passenger-car range.
+const MAX_RELAXATION_LENGTH_M: f64 = 2.0;
+
 /// Names of the built-in presets.
 pub const PRESET_NAMES: [&str; 3] = ["paper", "paper-as-printed", "rav4-2017"];
 
@@ -105,6 +125,8 @@ impl VehicleParams {
             length_m: 4.75,
             // 35 deg at the road wheel, 560 deg at the steering wheel with ratio 16.
             max_road_wheel_angle_rad: 35.0_f64.to_radians(),
+            front_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
+            rear_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
         }
     }
 
@@ -151,6 +173,8 @@ impl VehicleParams {
             width_m: 1.85,
             length_m: 4.60,
             max_road_wheel_angle_rad: 33.0_f64.to_radians(),
+            front_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
+            rear_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
         }
     }
 
@@ -164,7 +188,8 @@ impl VehicleParams {
         }
     }
 
-    /// A preset name, or else the path of a TOML file with every field of [`VehicleParams`].
+    /// A preset name, or else the path of a TOML file with every field of [`VehicleParams`] (the
+    /// two relaxation lengths may be left out).
     pub fn from_name_or_file(name_or_path: &str) -> Result<Self, VehicleError> {
         if let Some(v) = Self::preset(name_or_path) {
             return Ok(v);
@@ -229,6 +254,18 @@ impl VehicleParams {
                 0.1,
                 1.0,
             ),
+            (
+                "front_relaxation_length_m",
+                self.front_relaxation_length_m,
+                0.0,
+                MAX_RELAXATION_LENGTH_M,
+            ),
+            (
+                "rear_relaxation_length_m",
+                self.rear_relaxation_length_m,
+                0.0,
+                MAX_RELAXATION_LENGTH_M,
+            ),
         ];
         for (field, value, min, max) in ranges {
             if !(min..=max).contains(&value) {
@@ -284,5 +321,37 @@ mod tests {
         let unknown = format!("{good}\nwheel_count = 4\n");
         let e = VehicleParams::from_toml_str(&unknown, "x.toml").unwrap_err();
         assert!(e.to_string().contains("wheel_count"), "{e}");
+        let long = good.replace(
+            "rear_relaxation_length_m = 0.5",
+            "rear_relaxation_length_m = 3.0",
+        );
+        let e = VehicleParams::from_toml_str(&long, "x.toml").unwrap_err();
+        assert!(e.to_string().contains("rear_relaxation_length_m"), "{e}");
+        let negative = good.replace(
+            "front_relaxation_length_m = 0.5",
+            "front_relaxation_length_m = -0.1",
+        );
+        let e = VehicleParams::from_toml_str(&negative, "x.toml").unwrap_err();
+        assert!(e.to_string().contains("front_relaxation_length_m"), "{e}");
+    }
+
+    #[test]
+    fn a_file_without_relaxation_lengths_takes_the_default_and_zero_is_allowed() {
+        let good = toml::to_string(&VehicleParams::paper()).unwrap();
+        let old: String = good
+            .lines()
+            .filter(|l| !l.contains("relaxation_length_m"))
+            .collect::<Vec<_>>()
+            .join("\n");
+        assert_ne!(old, good);
+        let v = VehicleParams::from_toml_str(&old, "old.toml").unwrap();
+        assert_eq!(v.front_relaxation_length_m, DEFAULT_RELAXATION_LENGTH_M);
+        assert_eq!(v.rear_relaxation_length_m, DEFAULT_RELAXATION_LENGTH_M);
+        let instantaneous = good.replace(
+            "front_relaxation_length_m = 0.5",
+            "front_relaxation_length_m = 0.0",
+        );
+        let v = VehicleParams::from_toml_str(&instantaneous, "x.toml").unwrap();
+        assert_eq!(v.front_relaxation_length_m, 0.0);
     }
 }
