@@ -39,6 +39,9 @@ pub enum ScenarioArg {
     Return,
     /// The eleven-curve recognition course.
     Course,
+    /// ISO 7401 continuous sinusoidal steering (yaw-rate and lateral-acceleration frequency
+    /// response).
+    SineSteer,
 }
 
 impl From<ScenarioArg> for ScenarioKind {
@@ -49,6 +52,7 @@ impl From<ScenarioArg> for ScenarioKind {
             ScenarioArg::OnCenter => ScenarioKind::OnCenter,
             ScenarioArg::Return => ScenarioKind::Return,
             ScenarioArg::Course => ScenarioKind::Course,
+            ScenarioArg::SineSteer => ScenarioKind::SineSteer,
         }
     }
 }

@@ -16,6 +16,9 @@ use steerfeel_sim::driver::style_params::StyleParams;
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
+use steerfeel_sim::scenario::sine_steer::{
+    sine_steer, SINE_STEER_AMPLITUDE_RAD, SINE_STEER_FREQUENCY_HZ, SINE_STEER_SPEED_MPS,
+};
 use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
 use steerfeel_sim::trace::{trace_to_csv, CsvColumns};
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
@@ -26,6 +29,7 @@ const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario dlc --out dlc.csv
   steerfeel simulate --scenario on-center --mu 0.5 --out oc.csv --metrics oc.json
   steerfeel simulate --scenario course --driver-style aggressive --seed 7 --out course.csv
+  steerfeel simulate --scenario sine-steer --frequency-hz 2 --amplitude-deg 10 --out sine.csv
   steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv
   steerfeel simulate --scenario on-center --controller personalized --tracker mpc --out oc.csv
   steerfeel simulate --scenario on-center --controller personalized --style conservative \\
@@ -41,6 +45,12 @@ pub struct SimulateArgs {
     /// Speed in km/h (default: the scenario's own; not allowed on the course).
     #[arg(long)]
     speed_kph: Option<f64>,
+    /// Sine steer only: steering frequency in Hz (default 1).
+    #[arg(long)]
+    frequency_hz: Option<f64>,
+    /// Sine steer only: steering-wheel amplitude in degrees (default 10).
+    #[arg(long)]
+    amplitude_deg: Option<f64>,
     /// Road friction coefficient: 1.0 dry, 0.5 wet, 0.3 snow.
     #[arg(long, default_value_t = 1.0)]
     mu: f64,
@@ -122,8 +132,20 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let vehicle = VehicleParams::from_name_or_file(&args.vehicle)?;
     let style = StyleParams::typical(args.driver_style.into());
     let ctx = driver_context(&vehicle);
-    let scenario = standard_scenario(kind, &ctx, &style, args.speed_kph.map(|v| v / 3.6))
-        .with_context(|| format!("scenario `{}`", kind.name()))?;
+    let speed_mps = args.speed_kph.map(|v| v / 3.6);
+    let scenario = if kind == ScenarioKind::SineSteer {
+        sine_steer(
+            speed_mps.unwrap_or(SINE_STEER_SPEED_MPS),
+            args.frequency_hz.unwrap_or(SINE_STEER_FREQUENCY_HZ),
+            args.amplitude_deg
+                .map_or(SINE_STEER_AMPLITUDE_RAD, f64::to_radians),
+        )
+    } else if args.frequency_hz.is_some() || args.amplitude_deg.is_some() {
+        bail!("--frequency-hz and --amplitude-deg apply to --scenario sine-steer only");
+    } else {
+        standard_scenario(kind, &ctx, &style, speed_mps)
+    }
+    .with_context(|| format!("scenario `{}`", kind.name()))?;
     if let Some(v_crit) = vehicle.critical_speed_mps() {
         if scenario.nominal_speed_mps() > v_crit || kind == ScenarioKind::Course {
             eprintln!(

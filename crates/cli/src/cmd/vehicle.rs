@@ -1,5 +1,5 @@
-//! `steerfeel vehicle info`: mass, axle distances, understeer gradient, characteristic or critical
-//! speed, and stability. `steerfeel vehicle calibration`: the personalized controller's complete
+//! `steerfeel vehicle info`: mass, axle distances, yaw inertia, axle cornering stiffnesses, tire
+//! relaxation lengths, understeer gradient, characteristic or critical speed, and stability. `steerfeel vehicle calibration`: the personalized controller's complete
 //! default calibration for a vehicle, as the TOML `simulate --calibration` reads.
 
 use anyhow::Result;
@@ -65,6 +65,11 @@ struct VehicleInfo {
     cg_to_front_axle_m: f64,
     cg_to_rear_axle_m: f64,
     wheelbase_m: f64,
+    yaw_inertia_kg_m2: f64,
+    front_cornering_stiffness_n_per_rad: f64,
+    rear_cornering_stiffness_n_per_rad: f64,
+    front_relaxation_length_m: f64,
+    rear_relaxation_length_m: f64,
     steering_ratio: f64,
     understeer_gradient_deg_per_g: f64,
     critical_speed_kph: Option<f64>,
@@ -113,6 +118,11 @@ fn info(args: &InfoArgs) -> Result<()> {
         cg_to_front_axle_m: v.cg_to_front_axle_m,
         cg_to_rear_axle_m: v.cg_to_rear_axle_m,
         wheelbase_m: v.wheelbase_m(),
+        yaw_inertia_kg_m2: v.yaw_inertia_kg_m2,
+        front_cornering_stiffness_n_per_rad: v.front_cornering_stiffness_n_per_rad,
+        rear_cornering_stiffness_n_per_rad: v.rear_cornering_stiffness_n_per_rad,
+        front_relaxation_length_m: v.front_relaxation_length_m,
+        rear_relaxation_length_m: v.rear_relaxation_length_m,
         steering_ratio: v.steering_ratio,
         understeer_gradient_deg_per_g: v.understeer_gradient_deg_per_g(),
         critical_speed_kph: v.critical_speed_mps().map(|s| s * 3.6),
@@ -128,6 +138,18 @@ fn info(args: &InfoArgs) -> Result<()> {
     println!(
         "CG to front / rear axle {:.3} m / {:.3} m (wheelbase {:.3} m)",
         info.cg_to_front_axle_m, info.cg_to_rear_axle_m, info.wheelbase_m
+    );
+    println!(
+        "yaw inertia             {:.1} kg m^2",
+        info.yaw_inertia_kg_m2
+    );
+    println!(
+        "cornering stiffness     {:.0} / {:.0} N/rad front / rear axle",
+        info.front_cornering_stiffness_n_per_rad, info.rear_cornering_stiffness_n_per_rad
+    );
+    println!(
+        "relaxation length       {:.2} m / {:.2} m front / rear",
+        info.front_relaxation_length_m, info.rear_relaxation_length_m
     );
     println!("steering ratio          {:.2}", info.steering_ratio);
     println!(

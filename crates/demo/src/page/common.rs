@@ -49,6 +49,7 @@ pub fn test_title(kind: ScenarioKind) -> &'static str {
         ScenarioKind::OnCenter => "on-center",
         ScenarioKind::Return => "return-to-center",
         ScenarioKind::Course => "course",
+        ScenarioKind::SineSteer => "sine steer",
     }
 }
 

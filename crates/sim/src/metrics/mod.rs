@@ -3,7 +3,7 @@
 //!
 //! [`compute`] picks the metric set from the scenario kind: on-center loop metrics, double
 //! lane change cone hits and peaks, static-steering effort and hysteresis, return-to-center
-//! residual and overshoot, or the course summary; plus intensity tracking whenever the trace
+//! residual and overshoot, the course summary, or the sine steer's frequency response; plus intensity tracking whenever the trace
 //! carries a target (the personalized controller).
 
 pub mod course;
@@ -11,6 +11,7 @@ pub mod double_lane_change;
 pub mod on_center;
 pub mod return_to_center;
 pub mod signal;
+pub mod sine_steer;
 pub mod static_steering;
 pub mod tracking;
 
@@ -18,6 +19,7 @@ pub use course::CourseMetrics;
 pub use double_lane_change::DoubleLaneChangeMetrics;
 pub use on_center::OnCenterMetrics;
 pub use return_to_center::ReturnMetrics;
+pub use sine_steer::SineSteerMetrics;
 pub use static_steering::StaticSteeringMetrics;
 pub use tracking::TrackingMetrics;
 
@@ -95,6 +97,10 @@ pub enum MetricsError {
     /// The wheel was at centre at release.
     #[error("metrics: the steering wheel was at centre at release")]
     NothingToReturn,
+    /// A sine-steer scenario whose robot profile has no sinusoid, or whose trace has no
+    /// steering at its frequency.
+    #[error("metrics: sine steer without a sinusoid at a frequency to fit")]
+    NoSinusoid,
     /// A footprint field is not a positive finite number (or the CG lies outside).
     #[error("metrics: footprint `{0}` is invalid")]
     InvalidFootprint(&'static str),
@@ -125,6 +131,9 @@ pub struct RunMetrics {
     /// Course summary.
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub course: Option<CourseMetrics>,
+    /// Sine-steer frequency response.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub sine_steer: Option<SineSteerMetrics>,
     /// Intensity tracking (personalized controller only).
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub tracking: Option<TrackingMetrics>,
@@ -175,6 +184,7 @@ pub fn compute(
         static_steering: None,
         return_to_center: None,
         course: None,
+        sine_steer: None,
         tracking: tracking::tracking_metrics(&window),
     };
     match scenario.kind {
@@ -209,6 +219,20 @@ pub fn compute(
             if let Some(path) = &scenario.path {
                 m.course = Some(course::course_metrics(&window, path));
             }
+        }
+        ScenarioKind::SineSteer => {
+            let f = crate::scenario::sine_steer::sine_frequency_hz(scenario)
+                .ok_or(MetricsError::NoSinusoid)?;
+            m.sine_steer = Some(
+                sine_steer::sine_steer_metrics(
+                    &col(|s| s.time_s),
+                    &col(|s| s.steering_wheel_angle_rad),
+                    &col(|s| s.yaw_rate_radps),
+                    &col(|s| s.lateral_accel_mps2),
+                    f,
+                )
+                .ok_or(MetricsError::NoSinusoid)?,
+            );
         }
     }
     Ok(m)

@@ -18,11 +18,13 @@ pub enum ScenarioKind {
     Return,
     /// The eleven-curve recognition course.
     Course,
+    /// ISO 7401 continuous sinusoidal steering (frequency response).
+    SineSteer,
 }
 
 /// A scenario name that is not one of [`ScenarioKind::NAMES`].
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
-#[error("unknown scenario `{name}`; valid scenarios are: static, dlc, on-center, return, course")]
+#[error("unknown scenario `{name}`; valid scenarios are: static, dlc, on-center, return, course, sine-steer")]
 pub struct UnknownScenario {
     /// The name given.
     pub name: String,
@@ -30,16 +32,24 @@ pub struct UnknownScenario {
 
 impl ScenarioKind {
     /// All kinds, in CLI order.
-    pub const ALL: [ScenarioKind; 5] = [
+    pub const ALL: [ScenarioKind; 6] = [
         ScenarioKind::Static,
         ScenarioKind::Dlc,
         ScenarioKind::OnCenter,
         ScenarioKind::Return,
         ScenarioKind::Course,
+        ScenarioKind::SineSteer,
     ];
 
     /// The CLI names, in the order of [`ScenarioKind::ALL`].
-    pub const NAMES: [&'static str; 5] = ["static", "dlc", "on-center", "return", "course"];
+    pub const NAMES: [&'static str; 6] = [
+        "static",
+        "dlc",
+        "on-center",
+        "return",
+        "course",
+        "sine-steer",
+    ];
 
     /// The CLI name.
     pub const fn name(self) -> &'static str {
@@ -49,6 +59,7 @@ impl ScenarioKind {
             ScenarioKind::OnCenter => "on-center",
             ScenarioKind::Return => "return",
             ScenarioKind::Course => "course",
+            ScenarioKind::SineSteer => "sine-steer",
         }
     }
 }

@@ -1,4 +1,5 @@
-//! Scenarios as data: static steering, double lane change, on-center, return-to-center, course.
+//! Scenarios as data: static steering, double lane change, on-center, return-to-center, course,
+//! sine steer.
 //!
 //! A [`Scenario`] is a pure description: how long, how fast, who drives and along what path,
 //! where the cones stand. The runner executes it; [`Scenario::build_driver`] turns its driver
@@ -10,6 +11,7 @@ pub mod kind;
 pub mod on_center;
 pub mod path;
 pub mod return_to_center;
+pub mod sine_steer;
 pub mod static_steering;
 
 pub use double_lane_change::{Cone, DoubleLaneChangeTrack};
@@ -215,7 +217,8 @@ impl Scenario {
 
 /// The standard scenario of `kind` with its defaults: static at standstill, double
 /// lane change at 60 km/h for `ctx`'s vehicle width, robot on-center weave at 100 km/h, 0.2 Hz,
-/// 0.2 g, return from 90 deg at 35 km/h, and the course sized for `style`. `speed_mps`
+/// 0.2 g, return from 90 deg at 35 km/h, the course sized for `style`, and the sine steer at
+/// 60 km/h, 1 Hz, 10 deg (other frequencies and amplitudes: [`sine_steer::sine_steer`]). `speed_mps`
 /// overrides the speed, except on the course, where the driver chooses it (giving one there is
 /// an error).
 pub fn standard_scenario(
@@ -239,6 +242,11 @@ pub fn standard_scenario(
         ScenarioKind::Return => return_to_center::return_to_center(
             speed_mps.unwrap_or(return_to_center::RETURN_SPEED_MPS),
             return_to_center::RETURN_ANGLE_RAD,
+        ),
+        ScenarioKind::SineSteer => sine_steer::sine_steer(
+            speed_mps.unwrap_or(sine_steer::SINE_STEER_SPEED_MPS),
+            sine_steer::SINE_STEER_FREQUENCY_HZ,
+            sine_steer::SINE_STEER_AMPLITUDE_RAD,
         ),
         ScenarioKind::Course => match speed_mps {
             None => course::course_for_driver(style),
