@@ -20,6 +20,15 @@ fn vehicle_info_json_reports_oversteer_of_the_printed_table() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert!(v["critical_speed_kph"].is_null());
     assert!((v["characteristic_speed_kph"].as_f64().unwrap() - 77.0).abs() < 1.5);
+    for (key, value) in [
+        ("yaw_inertia_kg_m2", 1536.7),
+        ("front_cornering_stiffness_n_per_rad", 68_000.0),
+        ("rear_cornering_stiffness_n_per_rad", 64_000.0),
+        ("front_relaxation_length_m", 0.0),
+        ("rear_relaxation_length_m", 0.0),
+    ] {
+        assert_eq!(v[key].as_f64(), Some(value), "{key} in {v}");
+    }
 }
 
 #[test]
@@ -101,6 +110,74 @@ fn metrics_json_has_unit_suffixed_keys() {
     ] {
         assert!(v[key].is_number(), "{key} in {v}");
     }
+}
+
+#[test]
+fn sine_steer_metrics_and_its_flags() {
+    let d = tmp_dir("sine");
+    let (csv, json) = (d.join("s.csv"), d.join("s.json"));
+    let o = simulate(
+        &csv,
+        &[
+            "--scenario",
+            "sine-steer",
+            "--frequency-hz",
+            "2",
+            "--amplitude-deg",
+            "5",
+            "--metrics",
+            json.to_str().unwrap(),
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(v["kind"], "sine-steer");
+    assert_eq!(v["frequency_hz"].as_f64(), Some(2.0));
+    let amplitude = v["steering_wheel_amplitude_deg"].as_f64().unwrap();
+    assert!((amplitude - 5.0).abs() < 0.3, "{amplitude}");
+    for key in ["yaw_rate_gain_per_s", "lateral_accel_gain_mps2_per_rad"] {
+        assert!(v[key].as_f64().unwrap() > 0.0, "{key} in {v}");
+    }
+    for key in ["yaw_rate_phase_deg", "lateral_accel_phase_deg"] {
+        let p = v[key].as_f64().unwrap();
+        assert!((-180.0..0.0).contains(&p), "{key} = {p}: the response lags");
+    }
+    // The tire lag adds phase at 2 Hz.
+    let lagged = d.join("l.json");
+    let o = simulate(
+        &csv,
+        &[
+            "--scenario",
+            "sine-steer",
+            "--frequency-hz",
+            "2",
+            "--amplitude-deg",
+            "5",
+            "--relaxation-length-m",
+            "0.5",
+            "--metrics",
+            lagged.to_str().unwrap(),
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let w: serde_json::Value = serde_json::from_slice(&std::fs::read(&lagged).unwrap()).unwrap();
+    let shift =
+        w["yaw_rate_phase_deg"].as_f64().unwrap() - v["yaw_rate_phase_deg"].as_f64().unwrap();
+    assert!(shift < -5.0, "phase shift by the lag {shift} deg");
+    let out = d.join("x.csv");
+    let o = simulate(
+        &out,
+        &["--scenario", "sine-steer", "--relaxation-length-m", "-1"],
+    );
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("relaxation"), "{}", stderr(&o));
+    let o = simulate(&out, &["--scenario", "dlc", "--frequency-hz", "1"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("sine-steer only"), "{}", stderr(&o));
+    let o = simulate(&out, &["--scenario", "sine-steer", "--frequency-hz", "50"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("frequency_hz"), "{}", stderr(&o));
+    assert!(!out.exists());
 }
 
 #[test]

@@ -120,7 +120,8 @@ fn unknown_scenario_lists_valid_names() {
     let e = "lane-change".parse::<ScenarioKind>().unwrap_err();
     assert_eq!(
         e.to_string(),
-        "unknown scenario `lane-change`; valid scenarios are: static, dlc, on-center, return, course"
+        "unknown scenario `lane-change`; valid scenarios are: static, dlc, on-center, return, \
+         course, sine-steer"
     );
 }
 
@@ -138,4 +139,31 @@ fn return_from_lock_holds_near_lock_at_10_kph() {
     assert!((profile.at(release).0.to_degrees() - 500.0).abs() < 1e-9);
     assert!((sc.nominal_speed_mps() - 10.0 / 3.6).abs() < 1e-12);
     assert!(sc.duration_s >= release + 3.0);
+}
+
+#[test]
+fn sine_steer_analyses_whole_periods_after_the_settling() {
+    use steerfeel_sim::scenario::sine_steer::{sine_frequency_hz, sine_steer, SINE_STEER_CYCLES};
+    let style = StyleParams::typical(Style::Normal);
+    let sc = standard_scenario(ScenarioKind::SineSteer, &ctx(), &style, None).unwrap();
+    assert!((sc.nominal_speed_mps() - 60.0 / 3.6).abs() < 1e-12);
+    assert_eq!(sine_frequency_hz(&sc), Some(1.0));
+    for f in [0.3, 0.5, 1.0, 2.0, 4.0] {
+        let sc = sine_steer(20.0, f, 0.1).unwrap();
+        let DriverSpec::Robot { profile, .. } = &sc.driver else {
+            panic!("robot expected");
+        };
+        let window_periods = (sc.analysis_end_s - sc.analysis_start_s) * f;
+        assert!((window_periods - SINE_STEER_CYCLES as f64).abs() < 1e-9);
+        // The window starts at least 1.5 s after the full amplitude is reached (1 s hold, one
+        // period of fade-in), at a whole number of periods, and ends a period before the end.
+        let from_sine = (sc.analysis_start_s - profile.start_time_s) * f;
+        assert!((from_sine - from_sine.round()).abs() < 1e-9, "{f}");
+        assert!(sc.analysis_start_s - 1.0 - 1.0 / f >= 1.5 - 1e-9, "{f}");
+        assert!(sc.analysis_end_s + 1.0 / f <= profile.end_time_s() + 1e-9);
+        assert!(sc.duration_s >= profile.end_time_s());
+    }
+    assert!(sine_steer(20.0, 10.0, 0.1).is_err());
+    assert!(sine_steer(20.0, 1.0, 0.0).is_err());
+    assert!(sine_steer(2.0, 1.0, 0.1).is_err());
 }

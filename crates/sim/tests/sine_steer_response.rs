@@ -1,5 +1,6 @@
-//! The ISO 7401 sine steer on the `paper` preset at 60 km/h against the linear single-track
-//! model with tire relaxation, derived and solved here independently of the simulator (the
+//! The ISO 7401 sine steer on the `paper` preset at 60 km/h, with the published relaxation length
+//! selected and without (the preset's default), against the linear single-track model with and
+//! without tire relaxation, derived and solved here independently of the simulator (the
 //! derivation is in `docs/plant.md`, "Frequency response").
 //!
 //! The robot steers the steering wheel; the road-wheel angle it produces also depends on the
@@ -15,7 +16,7 @@ use steerfeel_sim::metrics::sine_steer::{gain_and_phase_deg, phasor};
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::runner::{run_scenario, RunSpec};
 use steerfeel_sim::scenario::sine_steer::{sine_steer, SINE_STEER_AMPLITUDE_RAD};
-use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
+use steerfeel_sim::vehicle::{RoadSurface, VehicleParams, PUBLISHED_RELAXATION_LENGTH_M};
 
 const SPEED_MPS: f64 = 60.0 / 3.6;
 const FREQUENCIES_HZ: [f64; 3] = [0.5, 1.0, 2.0];
@@ -123,8 +124,8 @@ const PAPER: Raw = Raw {
     cf: 68_000.0,
     cr: 64_000.0,
 };
-/// Relaxation length of the `paper` preset, front and rear (`docs/plant.md`).
-const PAPER_SIGMA_M: f64 = 0.5;
+/// The relaxation length the relaxed runs select, front and rear (`docs/plant.md`).
+const SIGMA_M: f64 = 0.5;
 
 /// Simulated yaw rate and lateral acceleration per road-wheel angle, as (gain, phase in deg).
 fn simulated(vehicle: VehicleParams, frequency_hz: f64) -> ((f64, f64), (f64, f64)) {
@@ -205,13 +206,16 @@ fn check_against_model(vehicle: VehicleParams, sigma_m: f64, label: &str) -> Vec
 
 #[test]
 fn sine_steer_matches_the_linear_model_with_relaxation_within_half_a_db_and_3_deg() {
-    let vehicle = VehicleParams::paper();
-    assert_eq!(vehicle.front_relaxation_length_m, PAPER_SIGMA_M);
-    assert_eq!(vehicle.rear_relaxation_length_m, PAPER_SIGMA_M);
-    let phases = check_against_model(vehicle, PAPER_SIGMA_M, "relaxed");
+    assert_eq!(PUBLISHED_RELAXATION_LENGTH_M, SIGMA_M);
+    let vehicle = VehicleParams {
+        front_relaxation_length_m: SIGMA_M,
+        rear_relaxation_length_m: SIGMA_M,
+        ..VehicleParams::paper()
+    };
+    let phases = check_against_model(vehicle, SIGMA_M, "relaxed");
     // Without relaxation the model's 2 Hz phase is clearly different: the lag is measurable.
     let (yaw_instant, ay_instant) = linear_response(&PAPER, 0.0, 0.0, 2.0);
-    let (yaw_relaxed, ay_relaxed) = linear_response(&PAPER, PAPER_SIGMA_M, PAPER_SIGMA_M, 2.0);
+    let (yaw_relaxed, ay_relaxed) = linear_response(&PAPER, SIGMA_M, SIGMA_M, 2.0);
     let sim_vs_instant = phases[2] - yaw_instant.arg_deg();
     eprintln!(
         "2 Hz yaw phase: sim {:+.2} deg, model without relaxation {:+.2} deg ({sim_vs_instant:+.2}); \
@@ -228,11 +232,9 @@ fn sine_steer_matches_the_linear_model_with_relaxation_within_half_a_db_and_3_de
 }
 
 #[test]
-fn with_zero_relaxation_length_the_plant_matches_the_instantaneous_model() {
-    let vehicle = VehicleParams {
-        front_relaxation_length_m: 0.0,
-        rear_relaxation_length_m: 0.0,
-        ..VehicleParams::paper()
-    };
+fn the_preset_without_relaxation_matches_the_instantaneous_model() {
+    let vehicle = VehicleParams::paper();
+    assert_eq!(vehicle.front_relaxation_length_m, 0.0);
+    assert_eq!(vehicle.rear_relaxation_length_m, 0.0);
     check_against_model(vehicle, 0.0, "instantaneous");
 }

@@ -29,7 +29,7 @@ const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario dlc --out dlc.csv
   steerfeel simulate --scenario on-center --mu 0.5 --out oc.csv --metrics oc.json
   steerfeel simulate --scenario course --driver-style aggressive --seed 7 --out course.csv
-  steerfeel simulate --scenario sine-steer --frequency-hz 2 --amplitude-deg 10 --out sine.csv
+  steerfeel simulate --scenario sine-steer --frequency-hz 2 --relaxation-length-m 0.5 --out sine.csv
   steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv
   steerfeel simulate --scenario on-center --controller personalized --tracker mpc --out oc.csv
   steerfeel simulate --scenario on-center --controller personalized --style conservative \\
@@ -57,6 +57,10 @@ pub struct SimulateArgs {
     /// A vehicle preset (paper, paper-as-printed, rav4-2017) or a TOML file.
     #[arg(long, default_value = "paper")]
     vehicle: String,
+    /// Tire relaxation length in m on both axles, overriding the vehicle's (0, its default, is the
+    /// instantaneous tire; 0.5 is a typical passenger-car tire).
+    #[arg(long)]
+    relaxation_length_m: Option<f64>,
     /// Style of the path-following driver (its typical latent parameters).
     #[arg(long, value_enum, default_value_t = StyleArg::Normal)]
     driver_style: StyleArg,
@@ -129,7 +133,14 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             bail!("--speed-kph must be in 0..250, got {v}");
         }
     }
-    let vehicle = VehicleParams::from_name_or_file(&args.vehicle)?;
+    let mut vehicle = VehicleParams::from_name_or_file(&args.vehicle)?;
+    if let Some(sigma) = args.relaxation_length_m {
+        vehicle.front_relaxation_length_m = sigma;
+        vehicle.rear_relaxation_length_m = sigma;
+        vehicle
+            .validate()
+            .context("--relaxation-length-m (0 to 2 m)")?;
+    }
     let style = StyleParams::typical(args.driver_style.into());
     let ctx = driver_context(&vehicle);
     let speed_mps = args.speed_kph.map(|v| v / 3.6);

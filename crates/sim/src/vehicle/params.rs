@@ -34,7 +34,7 @@ pub struct VehicleParams {
     pub max_road_wheel_angle_rad: f64,
     /// Front tires' lateral relaxation length: the distance rolled for the slip angle to reach
     /// 63 % of a step (see `docs/plant.md`). 0 makes the tire respond instantaneously. May be left
-    /// out of a TOML file, then [`DEFAULT_RELAXATION_LENGTH_M`].
+    /// out of a TOML file, then [`DEFAULT_RELAXATION_LENGTH_M`] (0, off).
     #[serde(default = "default_relaxation_length_m")]
     pub front_relaxation_length_m: f64,
     /// Rear tires' lateral relaxation length, as the front.
@@ -42,10 +42,16 @@ pub struct VehicleParams {
     pub rear_relaxation_length_m: f64,
 }
 
-/// Lateral relaxation length of every preset's tires, front and rear: the middle of the range
-/// 0.3-0.7 m Pacejka (*Tire and Vehicle Dynamics*) gives for passenger-car tires. No preset has
-/// per-axle tire data to tell the axles apart (`docs/plant.md`).
-pub const DEFAULT_RELAXATION_LENGTH_M: f64 = 0.5;
+/// Lateral relaxation length of every preset's tires, front and rear, and of a vehicle file that
+/// leaves it out: 0, the instantaneous tire (off). With the lag on by default, one existing
+/// closed-loop bar fails (`docs/plant.md`, "Tire lag and the existing figures"), so it is
+/// selected per vehicle, e.g. [`PUBLISHED_RELAXATION_LENGTH_M`].
+pub const DEFAULT_RELAXATION_LENGTH_M: f64 = 0.0;
+
+/// A passenger-car tire's lateral relaxation length: the middle of the range 0.3-0.7 m Pacejka
+/// (*Tire and Vehicle Dynamics*) gives for passenger-car tires, the same for both axles for want
+/// of per-axle tire data (`docs/plant.md`).
+pub const PUBLISHED_RELAXATION_LENGTH_M: f64 = 0.5;
 
 fn default_relaxation_length_m() -> f64 {
     DEFAULT_RELAXATION_LENGTH_M
@@ -322,13 +328,13 @@ mod tests {
         let e = VehicleParams::from_toml_str(&unknown, "x.toml").unwrap_err();
         assert!(e.to_string().contains("wheel_count"), "{e}");
         let long = good.replace(
-            "rear_relaxation_length_m = 0.5",
+            "rear_relaxation_length_m = 0.0",
             "rear_relaxation_length_m = 3.0",
         );
         let e = VehicleParams::from_toml_str(&long, "x.toml").unwrap_err();
         assert!(e.to_string().contains("rear_relaxation_length_m"), "{e}");
         let negative = good.replace(
-            "front_relaxation_length_m = 0.5",
+            "front_relaxation_length_m = 0.0",
             "front_relaxation_length_m = -0.1",
         );
         let e = VehicleParams::from_toml_str(&negative, "x.toml").unwrap_err();
@@ -336,7 +342,7 @@ mod tests {
     }
 
     #[test]
-    fn a_file_without_relaxation_lengths_takes_the_default_and_zero_is_allowed() {
+    fn a_file_without_relaxation_lengths_takes_the_default_off_and_a_length_is_read() {
         let good = toml::to_string(&VehicleParams::paper()).unwrap();
         let old: String = good
             .lines()
@@ -347,11 +353,13 @@ mod tests {
         let v = VehicleParams::from_toml_str(&old, "old.toml").unwrap();
         assert_eq!(v.front_relaxation_length_m, DEFAULT_RELAXATION_LENGTH_M);
         assert_eq!(v.rear_relaxation_length_m, DEFAULT_RELAXATION_LENGTH_M);
-        let instantaneous = good.replace(
-            "front_relaxation_length_m = 0.5",
+        assert_eq!(DEFAULT_RELAXATION_LENGTH_M, 0.0);
+        let lagged = good.replace(
             "front_relaxation_length_m = 0.0",
+            "front_relaxation_length_m = 0.5",
         );
-        let v = VehicleParams::from_toml_str(&instantaneous, "x.toml").unwrap();
-        assert_eq!(v.front_relaxation_length_m, 0.0);
+        let v = VehicleParams::from_toml_str(&lagged, "x.toml").unwrap();
+        assert_eq!(v.front_relaxation_length_m, 0.5);
+        assert_eq!(v.rear_relaxation_length_m, 0.0);
     }
 }
