@@ -60,19 +60,20 @@ fn solve(mut a: [[C; 4]; 4], mut b: [C; 4]) -> [C; 4] {
             .unwrap();
         a.swap(k, p);
         b.swap(k, p);
-        for i in k + 1..4 {
-            let f = a[i][k].div(a[k][k]);
-            for j in k..4 {
-                a[i][j] = a[i][j].sub(f.mul(a[k][j]));
+        let (pivot_row, pivot_b) = (a[k], b[k]);
+        for (row, bi) in a.iter_mut().zip(b.iter_mut()).skip(k + 1) {
+            let f = row[k].div(pivot_row[k]);
+            for (aij, pj) in row.iter_mut().zip(pivot_row).skip(k) {
+                *aij = aij.sub(f.mul(pj));
             }
-            b[i] = b[i].sub(f.mul(b[k]));
+            *bi = bi.sub(f.mul(pivot_b));
         }
     }
     let mut x = [C(0.0, 0.0); 4];
     for k in (0..4).rev() {
         let mut s = b[k];
-        for j in k + 1..4 {
-            s = s.sub(a[k][j].mul(x[j]));
+        for (akj, xj) in a[k].iter().zip(x).skip(k + 1) {
+            s = s.sub(akj.mul(xj));
         }
         x[k] = s.div(a[k][k]);
     }

@@ -37,11 +37,11 @@ pub fn phasor(time_s: &[f64], x: &[f64], frequency_hz: f64) -> Option<(f64, f64)
         }
         let (s, c) = (w * t).sin_cos();
         let r = [s, c, 1.0];
-        for i in 0..3 {
-            for j in 0..3 {
-                a[i][j] += r[i] * r[j];
+        for ((row, bi), ri) in a.iter_mut().zip(b.iter_mut()).zip(r) {
+            for (aij, rj) in row.iter_mut().zip(r) {
+                *aij += ri * rj;
             }
-            b[i] += r[i] * v;
+            *bi += ri * v;
         }
         n += 1;
     }
@@ -62,12 +62,13 @@ fn solve3(mut a: [[f64; 3]; 3], mut b: [f64; 3]) -> Option<[f64; 3]> {
         }
         a.swap(k, p);
         b.swap(k, p);
-        for i in k + 1..3 {
-            let f = a[i][k] / a[k][k];
-            for j in k..3 {
-                a[i][j] -= f * a[k][j];
+        let (pivot_row, pivot_b) = (a[k], b[k]);
+        for (row, bi) in a.iter_mut().zip(b.iter_mut()).skip(k + 1) {
+            let f = row[k] / pivot_row[k];
+            for (aij, pj) in row.iter_mut().zip(pivot_row).skip(k) {
+                *aij -= f * pj;
             }
-            b[i] -= f * b[k];
+            *bi -= f * pivot_b;
         }
     }
     let mut x = [0.0; 3];
