@@ -59,7 +59,7 @@ pub struct SimulateArgs {
     vehicle: String,
     /// Tire relaxation length in m on both axles, overriding the vehicle's (0, its default, is the
     /// instantaneous tire; 0.5 is a typical passenger-car tire).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     relaxation_length_m: Option<f64>,
     /// Style of the path-following driver (its typical latent parameters).
     #[arg(long, value_enum, default_value_t = StyleArg::Normal)]

@@ -9,7 +9,7 @@
 //! Each axle's slip angle lags its steady-state (kinematic) value over the tires' relaxation
 //! length sigma: sigma d(alpha)/dt + u alpha = u alpha_ss, with u floored at
 //! [`SLIP_SPEED_FLOOR_MPS`]; the lagged angle drives the Fiala force. A zero relaxation length
-//! is the instantaneous tire.
+//! (every preset's default) is the instantaneous tire, computed exactly as before the lag.
 
 use super::params::{VehicleParams, GRAVITY_MPS2};
 use super::tire::fiala_force_from_tan_n;
