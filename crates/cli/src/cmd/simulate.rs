@@ -17,6 +17,9 @@ use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::plant_variation::PlantVariation;
 use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
+use steerfeel_sim::scenario::sine_steer::{
+    sine_steer, SINE_STEER_AMPLITUDE_RAD, SINE_STEER_FREQUENCY_HZ, SINE_STEER_SPEED_MPS,
+};
 use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
 use steerfeel_sim::sensors::{SensorConfig, SensorMode};
 use steerfeel_sim::trace::{trace_to_csv, CsvColumns};
@@ -29,6 +32,7 @@ const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario on-center --mu 0.5 --out oc.csv --metrics oc.json
   steerfeel simulate --scenario on-center --sensors realistic --log-rate-hz 1000 --out oc.csv
   steerfeel simulate --scenario course --driver-style aggressive --seed 7 --out course.csv
+  steerfeel simulate --scenario sine-steer --frequency-hz 2 --relaxation-length-m 0.5 --out sine.csv
   steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv
   steerfeel simulate --scenario on-center --controller personalized --tracker mpc --out oc.csv
   steerfeel simulate --scenario on-center --controller personalized --style conservative \\
@@ -46,12 +50,22 @@ pub struct SimulateArgs {
     /// Speed in km/h (default: the scenario's own; not allowed on the course).
     #[arg(long)]
     speed_kph: Option<f64>,
+    /// Sine steer only: steering frequency in Hz (default 1).
+    #[arg(long)]
+    frequency_hz: Option<f64>,
+    /// Sine steer only: steering-wheel amplitude in degrees (default 10).
+    #[arg(long)]
+    amplitude_deg: Option<f64>,
     /// Road friction coefficient: 1.0 dry, 0.5 wet, 0.3 snow.
     #[arg(long, default_value_t = 1.0)]
     mu: f64,
     /// A vehicle preset (paper, paper-as-printed, rav4-2017) or a TOML file.
     #[arg(long, default_value = "paper")]
     vehicle: String,
+    /// Tire relaxation length in m on both axles, overriding the vehicle's (0, its default, is the
+    /// instantaneous tire; 0.5 is a typical passenger-car tire).
+    #[arg(long, allow_negative_numbers = true)]
+    relaxation_length_m: Option<f64>,
     /// Style of the path-following driver (its typical latent parameters).
     #[arg(long, value_enum, default_value_t = StyleArg::Normal)]
     driver_style: StyleArg,
@@ -81,7 +95,8 @@ pub struct SimulateArgs {
     calibration: Option<PathBuf>,
     /// Scale plant parameters while every controller keeps its nominal calibration (computed from
     /// the unscaled vehicle): KEY=FACTOR[,KEY=FACTOR...], factors finite and > 0. Keys:
-    /// tire_stiffness, column_friction, mass, yaw_inertia, steering_ratio.
+    /// tire_stiffness, relaxation_length, column_friction, mass, yaw_inertia, steering_ratio,
+    /// sensor_delay.
     #[arg(long, value_name = "KEY=FACTOR[,...]")]
     plant_variation: Option<PlantVariation>,
     /// A trained recognition model (from `steerfeel train`): the online recognizer then picks the
@@ -134,11 +149,30 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             bail!("--speed-kph must be in 0..250, got {v}");
         }
     }
-    let vehicle = VehicleParams::from_name_or_file(&args.vehicle)?;
+    let mut vehicle = VehicleParams::from_name_or_file(&args.vehicle)?;
+    if let Some(sigma) = args.relaxation_length_m {
+        vehicle.front_relaxation_length_m = sigma;
+        vehicle.rear_relaxation_length_m = sigma;
+        vehicle
+            .validate()
+            .context("--relaxation-length-m (0 to 2 m)")?;
+    }
     let style = StyleParams::typical(args.driver_style.into());
     let ctx = driver_context(&vehicle);
-    let scenario = standard_scenario(kind, &ctx, &style, args.speed_kph.map(|v| v / 3.6))
-        .with_context(|| format!("scenario `{}`", kind.name()))?;
+    let speed_mps = args.speed_kph.map(|v| v / 3.6);
+    let scenario = if kind == ScenarioKind::SineSteer {
+        sine_steer(
+            speed_mps.unwrap_or(SINE_STEER_SPEED_MPS),
+            args.frequency_hz.unwrap_or(SINE_STEER_FREQUENCY_HZ),
+            args.amplitude_deg
+                .map_or(SINE_STEER_AMPLITUDE_RAD, f64::to_radians),
+        )
+    } else if args.frequency_hz.is_some() || args.amplitude_deg.is_some() {
+        bail!("--frequency-hz and --amplitude-deg apply to --scenario sine-steer only");
+    } else {
+        standard_scenario(kind, &ctx, &style, speed_mps)
+    }
+    .with_context(|| format!("scenario `{}`", kind.name()))?;
     if let Some(v_crit) = vehicle.critical_speed_mps() {
         if scenario.nominal_speed_mps() > v_crit || kind == ScenarioKind::Course {
             eprintln!(
@@ -168,7 +202,12 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         style,
         seed: args.seed,
         log_rate_hz: args.log_rate_hz,
-        sensors: SensorConfig::for_mode(args.sensors.into()),
+        sensors: match &args.plant_variation {
+            Some(variation) => {
+                variation.apply_to_sensors(&SensorConfig::for_mode(args.sensors.into()))
+            }
+            None => SensorConfig::for_mode(args.sensors.into()),
+        },
     };
     if args.controller == ControllerArg::Baseline
         && (args.style.is_some() || args.tracker != TrackerArg::Pid)

@@ -2,6 +2,7 @@
 
 use super::error::PlantVariationError;
 use crate::plant::PlantConfig;
+use crate::sensors::SensorConfig;
 use std::str::FromStr;
 
 /// A plant parameter (or group) that a variation scales.
@@ -17,16 +18,23 @@ pub enum VariationKey {
     YawInertia,
     /// Overall steering ratio.
     SteeringRatio,
+    /// Both axles' tire relaxation length (nothing changes while it is 0, instantaneous tires).
+    RelaxationLength,
+    /// The chassis signals' bus latency (rounded to whole milliseconds; nothing changes with ideal
+    /// sensors).
+    SensorDelay,
 }
 
 impl VariationKey {
     /// Every key, in the order `--help` lists them.
-    pub const ALL: [VariationKey; 5] = [
+    pub const ALL: [VariationKey; 7] = [
         VariationKey::TireStiffness,
+        VariationKey::RelaxationLength,
         VariationKey::ColumnFriction,
         VariationKey::Mass,
         VariationKey::YawInertia,
         VariationKey::SteeringRatio,
+        VariationKey::SensorDelay,
     ];
 
     /// The key as written on the command line.
@@ -37,6 +45,8 @@ impl VariationKey {
             VariationKey::Mass => "mass",
             VariationKey::YawInertia => "yaw_inertia",
             VariationKey::SteeringRatio => "steering_ratio",
+            VariationKey::RelaxationLength => "relaxation_length",
+            VariationKey::SensorDelay => "sensor_delay",
         }
     }
 
@@ -52,6 +62,25 @@ impl VariationKey {
             VariationKey::Mass => v.mass_kg *= factor,
             VariationKey::YawInertia => v.yaw_inertia_kg_m2 *= factor,
             VariationKey::SteeringRatio => v.steering_ratio *= factor,
+            VariationKey::RelaxationLength => {
+                v.front_relaxation_length_m *= factor;
+                v.rear_relaxation_length_m *= factor;
+            }
+            VariationKey::SensorDelay => {}
+        }
+    }
+
+    /// Multiplies this key's sensor parameters of `sensors` by `factor`.
+    pub(super) fn scale_sensors(self, sensors: &mut SensorConfig, factor: f64) {
+        if self == VariationKey::SensorDelay {
+            for signal in [
+                &mut sensors.speed,
+                &mut sensors.yaw_rate,
+                &mut sensors.lateral_accel,
+            ] {
+                // Whole milliseconds: the bus model runs on the 1 ms step.
+                signal.latency_ms = (f64::from(signal.latency_ms) * factor).round() as u32;
+            }
         }
     }
 }

@@ -17,6 +17,7 @@ pub use error::PlantVariationError;
 pub use key::VariationKey;
 
 use crate::plant::PlantConfig;
+use crate::sensors::SensorConfig;
 use std::fmt;
 use std::str::FromStr;
 
@@ -49,6 +50,15 @@ impl PlantVariation {
             key.scale(&mut plant, *factor);
         }
         plant
+    }
+
+    /// The varied sensors: `nominal` with each keyed sensor parameter multiplied by its factor.
+    pub fn apply_to_sensors(&self, nominal: &SensorConfig) -> SensorConfig {
+        let mut sensors = *nominal;
+        for (key, factor) in &self.factors {
+            key.scale_sensors(&mut sensors, *factor);
+        }
+        sensors
     }
 }
 
@@ -104,7 +114,11 @@ mod tests {
 
     fn nominal() -> PlantConfig {
         PlantConfig {
-            vehicle: VehicleParams::paper(),
+            vehicle: VehicleParams {
+                front_relaxation_length_m: 0.5,
+                rear_relaxation_length_m: 0.5,
+                ..VehicleParams::paper()
+            },
             eps: EpsParams::default(),
             road: RoadSurface::DRY,
         }
@@ -113,12 +127,13 @@ mod tests {
     #[test]
     fn each_key_scales_its_parameters_and_nothing_else() {
         let p = nominal();
+        let s = SensorConfig::realistic();
         for key in VariationKey::ALL {
             let v = PlantVariation {
                 factors: vec![(key, 1.5)],
             };
-            let varied = v.apply(&p);
-            assert_ne!(varied, p, "{} changed nothing", key.name());
+            let changed = v.apply(&p) != p || v.apply_to_sensors(&s) != s;
+            assert!(changed, "{} changed nothing", key.name());
             // Scaling back restores the plant exactly where the factor is a power of two.
             let back = PlantVariation {
                 factors: vec![(key, 2.0), (key, 0.5)],
@@ -136,6 +151,12 @@ mod tests {
             },
             p.vehicle
         );
+        let v: PlantVariation = "sensor_delay=2".parse().unwrap();
+        assert_eq!(
+            v.apply_to_sensors(&s).yaw_rate.latency_ms,
+            2 * s.yaw_rate.latency_ms
+        );
+        assert_eq!(v.apply(&p), p);
         let v: PlantVariation = "tire_stiffness=0.5".parse().unwrap();
         let varied = v.apply(&p).vehicle;
         assert_eq!(varied.front_cornering_stiffness_n_per_rad, 34_000.0);
