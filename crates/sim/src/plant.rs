@@ -75,9 +75,10 @@ pub struct PlantOutput {
     pub dynamic_weight: f64,
 }
 
-/// RK4 sub-steps per step. One suffices at 1 ms: the fastest mode left in the ODE (the smoothed
-/// friction on the column, about 300 1/s) sits well inside RK4's stability region; the motor lag,
-/// faster still, is integrated exactly outside the ODE.
+/// RK4 sub-steps per step. One suffices at 1 ms: the fastest modes left in the ODE (a stuck
+/// column's rate relaxing to zero, 200 1/s; the smoothed friction, if selected, about 300 1/s) sit
+/// well inside RK4's stability region; the motor lag, faster still, is integrated exactly outside
+/// the ODE.
 const SUBSTEPS: usize = 1;
 /// Damping of the rack end stop at the column (about a third of critical with the column inertia).
 const END_STOP_DAMPING_NMS_PER_RAD: f64 = 10.0;
@@ -104,8 +105,6 @@ struct Rates {
     body: BodyRates,
     torsion_bar_torque_nm: f64,
     kingpin_torque_nm: f64,
-    /// Coulomb friction torque on the column.
-    friction_nm: f64,
 }
 
 impl Plant {
@@ -189,6 +188,9 @@ impl Plant {
             axpy_all(&mut s, &k2, h / 3.0);
             axpy_all(&mut s, &k3, h / 3.0);
             axpy_all(&mut s, &k4, h / 6.0);
+            s.steering.column_rate_radps = e
+                .friction
+                .settle_rate_radps(s0.steering.column_rate_radps, s.steering.column_rate_radps);
             if s.body.vx_mps <= 0.0 {
                 s.body.vx_mps = 0.0;
                 s.body.ax_mps2 = s.body.ax_mps2.max(0.0);
@@ -274,18 +276,8 @@ impl Plant {
         };
         let kingpin_torque_nm = aligning + jacking + m_tw + end_stop;
 
-        // tanh is exactly +-1 in f64 beyond |x| = 19.1; skip the call there.
-        let x = st.column_rate_radps / e.friction_smoothing_radps;
-        let friction = e.coulomb_friction_nm * if x.abs() > 20.0 { x.signum() } else { x.tanh() };
         let d_sw_rate = steering_wheel_accel(e, st, input, torsion_bar_torque_nm);
-        let d_col_rate = column_accel(
-            e,
-            st,
-            torsion_bar_torque_nm,
-            friction,
-            kingpin_torque_nm,
-            ratio,
-        );
+        let d_col_rate = column_accel(e, st, torsion_bar_torque_nm, kingpin_torque_nm, ratio);
 
         Rates {
             steering: SteeringState {
@@ -300,7 +292,6 @@ impl Plant {
             body,
             torsion_bar_torque_nm,
             kingpin_torque_nm,
-            friction_nm: friction,
         }
     }
 
@@ -316,7 +307,6 @@ impl Plant {
             e,
             st,
             r.torsion_bar_torque_nm,
-            r.friction_nm,
             r.kingpin_torque_nm,
             self.config.vehicle.steering_ratio,
         );
@@ -339,20 +329,22 @@ fn steering_wheel_accel(
         / e.steering_wheel_inertia_kg_m2
 }
 
-/// Angular acceleration of the lower column.
+/// Angular acceleration of the lower column. The friction depends on the other torques (a stuck
+/// column holds them), so it is evaluated here, after them.
 fn column_accel(
     e: &EpsParams,
     st: &SteeringState,
     torsion_bar_torque_nm: f64,
-    friction_nm: f64,
     kingpin_torque_nm: f64,
     ratio: f64,
 ) -> f64 {
-    (torsion_bar_torque_nm + st.assist_torque_nm
-        - friction_nm
+    let other = torsion_bar_torque_nm + st.assist_torque_nm
         - e.column_damping_nm_s_per_rad * st.column_rate_radps
-        + kingpin_torque_nm / ratio)
-        / e.column_inertia_kg_m2
+        + kingpin_torque_nm / ratio;
+    let friction = e
+        .friction
+        .torque_nm(st.column_rate_radps, other, e.column_inertia_kg_m2);
+    (other - friction) / e.column_inertia_kg_m2
 }
 
 fn add(s: &PlantState, k: &Rates, h: f64) -> PlantState {

@@ -1,5 +1,8 @@
-//! Column EPS mechanics: parameters here, the equations in [`crate::plant`].
+//! Column EPS mechanics: parameters and the friction element here, the equations in
+//! [`crate::plant`].
 
+pub mod friction;
 pub mod params;
 
+pub use friction::{FrictionModel, FrictionParams};
 pub use params::EpsParams;

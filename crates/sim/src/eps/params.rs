@@ -1,6 +1,7 @@
 //! Column EPS mechanical parameters (steering wheel, torsion bar, column, motor, rack, tires about
 //! the kingpins), with the source of every default.
 
+use super::friction::FrictionParams;
 use serde::{Deserialize, Serialize};
 
 /// Mechanical parameters of a column-assist EPS. All torques and angles are at the column unless a
@@ -22,11 +23,8 @@ pub struct EpsParams {
     pub column_inertia_kg_m2: f64,
     /// Viscous damping below the torsion bar, reflected to the column (motor, gear, rack).
     pub column_damping_nm_s_per_rad: f64,
-    /// Coulomb friction of column and rack at the column. Service data: column rotating torque
-    /// <= 1.25 Nm, pinion 0.6-1.3 Nm.
-    pub coulomb_friction_nm: f64,
-    /// Speed over which the Coulomb friction is smoothed (tanh), keeping the plant well-posed.
-    pub friction_smoothing_radps: f64,
+    /// Friction of column and rack at the column: stick-slip by default (see [`FrictionParams`]).
+    pub friction: FrictionParams,
     /// Motor current-loop lag, first order.
     pub motor_lag_s: f64,
     /// Assist limit at the column: 4.5 Nm motor times the 18:1 worm gear.
@@ -59,8 +57,7 @@ impl Default for EpsParams {
             torsion_bar_damping_nm_s_per_rad: 0.05,
             column_inertia_kg_m2: 0.005 + 4.5e-4 * 18.0 * 18.0 + 2.0 * 1.2 / 256.0,
             column_damping_nm_s_per_rad: 0.6,
-            coulomb_friction_nm: 1.0,
-            friction_smoothing_radps: 0.02,
+            friction: FrictionParams::default(),
             motor_lag_s: 0.001,
             assist_limit_nm: 4.5 * 18.0,
             pneumatic_trail_m: 0.04,

@@ -6,6 +6,8 @@ use serde::Serialize;
 
 /// Time after release at which the residual angle is read.
 pub const RESIDUAL_AFTER_S: f64 = 3.0;
+/// Time after release at which the long residual angle is read (where the wheel has stopped).
+pub const RESIDUAL_LONG_AFTER_S: f64 = 20.0;
 
 /// Return-to-center metrics. Angles are signed toward the release side: positive means
 /// the wheel is still on the side it was released from.
@@ -15,6 +17,8 @@ pub struct ReturnMetrics {
     pub release_angle_deg: f64,
     /// Angle 3 s after release, toward the release side.
     pub residual_angle_deg_3s: f64,
+    /// Angle 20 s after release, toward the release side (`None` if the run ended sooner).
+    pub residual_angle_deg_20s: Option<f64>,
     /// Share of the release angle recovered after 3 s: 100 (1 - residual / release).
     pub returnability_pct: f64,
     /// Largest excursion past centre to the other side after release (0 if none).
@@ -48,9 +52,12 @@ pub fn return_metrics(
         .filter(|(t, _)| **t >= release_s)
         .fold(0.0f64, |m, (_, a)| m.max(-side * a));
     let residual = side * a3;
+    let residual_20s = value_at(time_s, angle_rad, release_s + RESIDUAL_LONG_AFTER_S)
+        .map(|a| (side * a).to_degrees());
     Ok(ReturnMetrics {
         release_angle_deg: a0.to_degrees(),
         residual_angle_deg_3s: residual.to_degrees(),
+        residual_angle_deg_20s: residual_20s,
         returnability_pct: 100.0 * (1.0 - residual / a0.abs()),
         overshoot_deg: overshoot.to_degrees(),
     })

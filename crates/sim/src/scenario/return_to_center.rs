@@ -14,8 +14,9 @@ pub const RETURN_FROM_LOCK_SPEED_MPS: f64 = 10.0 / 3.6;
 /// Steering-wheel angle of the from-lock case: 500 deg, just short of the lock of a 16:1 car
 /// with about 33 deg of road-wheel lock (528 deg), so the robot never pushes on an end stop.
 pub const NEAR_LOCK_ANGLE_RAD: f64 = 500.0 * std::f64::consts::PI / 180.0;
-/// Hands-off time after release (the metrics read the angle 3 s after release).
-pub const RETURN_OBSERVE_S: f64 = 5.0;
+/// Hands-off time after release: the metrics read the angle 3 s and 20 s after release; the
+/// extra half second keeps the 20 s sample inside the run at any log rate.
+pub const RETURN_OBSERVE_S: f64 = 20.5;
 const SETTLE_S: f64 = 1.0;
 const HOLD_S: f64 = 3.0;
 
