@@ -96,11 +96,36 @@ fn metrics_json_has_unit_suffixed_keys() {
     let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     for key in [
         "residual_angle_deg_3s",
+        "residual_angle_deg_20s",
         "returnability_pct",
         "overshoot_deg",
     ] {
         assert!(v[key].is_number(), "{key} in {v}");
     }
+}
+
+#[test]
+fn with_stick_slip_friction_the_released_wheel_stops_and_with_the_default_it_creeps() {
+    let d = tmp_dir("friction");
+    let residuals = |friction: Option<&str>| {
+        let (csv, json) = (d.join("f.csv"), d.join("f.json"));
+        let mut extra = vec!["--scenario", "return", "--metrics", json.to_str().unwrap()];
+        if let Some(f) = friction {
+            extra.extend_from_slice(&["--friction", f]);
+        }
+        let o = simulate(&csv, &extra);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+        let get = |k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+        (get("residual_angle_deg_3s"), get("residual_angle_deg_20s"))
+    };
+    let (s3, s20) = residuals(Some("stick-slip"));
+    assert!(
+        s20 > 1.0 && (s20 - s3).abs() <= 0.3,
+        "stick-slip: {s3} -> {s20} deg"
+    );
+    let (c3, c20) = residuals(None);
+    assert!(c3 - c20 > 0.3, "smooth default: {c3} -> {c20} deg");
 }
 
 #[test]

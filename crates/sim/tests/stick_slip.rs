@@ -4,7 +4,7 @@
 //! `docs/plant.md`, "Where a released wheel stops").
 
 use steerfeel_core::Style;
-use steerfeel_sim::controller::{interp, BaselineConfig, BaselineController, EpsController};
+use steerfeel_sim::controller::{interp, BaselineConfig, BaselineController};
 use steerfeel_sim::driver::style_params::StyleParams;
 use steerfeel_sim::eps::{EpsParams, FrictionParams};
 use steerfeel_sim::plant::PlantConfig;
@@ -36,7 +36,7 @@ fn slide(friction: &FrictionParams, applied_nm: f64, steps: usize) -> Vec<(f64, 
 
 #[test]
 fn friction_element_holds_below_breakaway_and_slides_at_the_coulomb_level_above() {
-    let f = FrictionParams::default();
+    let f = FrictionParams::stick_slip();
     assert!(f.breakaway_nm > f.coulomb_nm);
     let j = EpsParams::default().column_inertia_kg_m2;
     // Below breakaway, both signs: no motion at all, friction equal to the applied torque.
@@ -51,7 +51,11 @@ fn friction_element_holds_below_breakaway_and_slides_at_the_coulomb_level_above(
     for applied in [1.05 * f.breakaway_nm, -2.0] {
         let run = slide(&f, applied, 1000);
         let (_, w_end, fr_end) = run[run.len() - 1];
-        assert_eq!(fr_end, f.coulomb_nm * applied.signum(), "applied {applied} Nm");
+        assert_eq!(
+            fr_end,
+            f.coulomb_nm * applied.signum(),
+            "applied {applied} Nm"
+        );
         let (_, w_half, _) = run[499];
         let accel = (w_end - w_half) / (500.0 * DT_S);
         let expected = (applied - f.coulomb_nm * applied.signum()) / j;
@@ -61,7 +65,7 @@ fn friction_element_holds_below_breakaway_and_slides_at_the_coulomb_level_above(
         );
     }
     // The smooth model never holds: it creeps under any torque.
-    let creep = slide(&FrictionParams::smooth(), 0.5, 2000);
+    let creep = slide(&FrictionParams::default(), 0.5, 2000);
     assert!(creep[creep.len() - 1].1 > 1e-4);
 }
 
@@ -70,7 +74,7 @@ fn friction_element_brings_a_sliding_column_to_rest_without_chatter() {
     // A column sliding at 0.5 rad/s under 0.6 Nm against it (below breakaway) decelerates at the
     // Coulomb level plus that, sticks once, and stays: the rate never changes sign, and after
     // the stop the friction equals the applied torque with no step to step ringing.
-    let f = FrictionParams::default();
+    let f = FrictionParams::stick_slip();
     let j = EpsParams::default().column_inertia_kg_m2;
     let applied = -0.6;
     let accel = |w: f64| (applied - f.torque_nm(w, applied, j)) / j;
@@ -111,6 +115,14 @@ fn friction_element_brings_a_sliding_column_to_rest_without_chatter() {
     );
 }
 
+/// The default column with stick-slip friction selected.
+fn stick_slip_eps() -> EpsParams {
+    EpsParams {
+        friction: FrictionParams::stick_slip(),
+        ..EpsParams::default()
+    }
+}
+
 fn baseline_return() -> RunResult {
     let vehicle = VehicleParams::paper();
     let style = StyleParams::typical(Style::Normal);
@@ -123,7 +135,7 @@ fn baseline_return() -> RunResult {
         scenario,
         plant: PlantConfig {
             vehicle,
-            eps: EpsParams::default(),
+            eps: stick_slip_eps(),
             road: RoadSurface { mu: 1.0 },
         },
         style,
@@ -131,7 +143,6 @@ fn baseline_return() -> RunResult {
         log_rate_hz: 100.0,
     };
     let mut c = BaselineController::default();
-    let _: &dyn EpsController = &c;
     match run_scenario(&spec, &mut c) {
         Ok(r) => r,
         Err(e) => panic!("run: {e}"),
@@ -164,7 +175,7 @@ fn released_at_35_kph_with_the_baseline_the_wheel_stops_where_breakaway_balances
     let r3 = m.residual_angle_deg_3s;
     let speed = steerfeel_sim::scenario::return_to_center::RETURN_SPEED_MPS;
     let k = restoring_stiffness_nm_per_rad(speed);
-    let f = EpsParams::default().friction;
+    let f = stick_slip_eps().friction;
     let expected_deg = (f.breakaway_nm / k).to_degrees();
     let coulomb_deg = (f.coulomb_nm / k).to_degrees();
     eprintln!(
@@ -182,7 +193,10 @@ fn released_at_35_kph_with_the_baseline_the_wheel_stops_where_breakaway_balances
         .collect();
     let lo = tail.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = tail.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    assert!(hi - lo < 0.05, "still moving over the last 10 s: {lo}..{hi} deg");
+    assert!(
+        hi - lo < 0.05,
+        "still moving over the last 10 s: {lo}..{hi} deg"
+    );
     // Where it stopped: breakaway over the restoring stiffness, within 20 %.
     assert!(
         (r20 / expected_deg - 1.0).abs() <= 0.2,

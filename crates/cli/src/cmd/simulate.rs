@@ -13,7 +13,7 @@ use steerfeel_sim::controller::{
     RecognizingController,
 };
 use steerfeel_sim::driver::style_params::StyleParams;
-use steerfeel_sim::eps::EpsParams;
+use steerfeel_sim::eps::{EpsParams, FrictionModel, FrictionParams};
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
 use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
@@ -24,6 +24,7 @@ use crate::args::{ModeArg, ScenarioArg, StyleArg};
 
 const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario dlc --out dlc.csv
+  steerfeel simulate --scenario return --friction stick-slip --out ret.csv --metrics ret.json
   steerfeel simulate --scenario on-center --mu 0.5 --out oc.csv --metrics oc.json
   steerfeel simulate --scenario course --driver-style aggressive --seed 7 --out course.csv
   steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv
@@ -88,6 +89,27 @@ pub struct SimulateArgs {
     /// Logging rate of the CSV in Hz (the loop always runs at 1 kHz).
     #[arg(long, default_value_t = 100.0)]
     log_rate_hz: f64,
+    /// Column and rack friction law (docs/plant.md).
+    #[arg(long, value_enum, default_value_t = FrictionArg::Smooth)]
+    friction: FrictionArg,
+}
+
+/// The column friction law on the command line.
+#[derive(Clone, Copy, ValueEnum, PartialEq, Eq)]
+pub enum FrictionArg {
+    /// Smoothed Coulomb (the default): never sticks.
+    Smooth,
+    /// Karnopp stick-slip: the wheel stops where breakaway holds it.
+    StickSlip,
+}
+
+impl From<FrictionArg> for FrictionModel {
+    fn from(f: FrictionArg) -> FrictionModel {
+        match f {
+            FrictionArg::Smooth => FrictionModel::Smooth,
+            FrictionArg::StickSlip => FrictionModel::StickSlip,
+        }
+    }
 }
 
 /// An EPS controller on the command line.
@@ -138,7 +160,13 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         scenario,
         plant: PlantConfig {
             vehicle,
-            eps: EpsParams::default(),
+            eps: EpsParams {
+                friction: FrictionParams {
+                    model: args.friction.into(),
+                    ..FrictionParams::default()
+                },
+                ..EpsParams::default()
+            },
             road: RoadSurface { mu: args.mu },
         },
         style,

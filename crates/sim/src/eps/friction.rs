@@ -1,5 +1,6 @@
-//! Column and rack friction at the column: Karnopp stick-slip (the default) or the old smoothed
-//! Coulomb law (for debugging). Equations and parameter sources: `docs/plant.md`.
+//! Column and rack friction at the column: the smoothed Coulomb law (the default, see
+//! `docs/plant.md` for why) or Karnopp stick-slip, selected by [`FrictionModel`]. Equations and
+//! parameter sources: `docs/plant.md`.
 //!
 //! Karnopp (1985): outside a small velocity window the column slides and friction is the Coulomb
 //! level against the motion. Inside the window the column sticks: friction is whatever holds it,
@@ -16,11 +17,12 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum FrictionModel {
-    /// Karnopp stick-slip: the column can stop and stay stopped below breakaway.
+    /// Smoothed Coulomb, `coulomb * tanh(rate / smoothing)`: never sticks, the wheel creeps. The
+    /// default until the personalized controller meets its return bars with stick-slip.
     #[default]
-    StickSlip,
-    /// Smoothed Coulomb, `coulomb * tanh(rate / smoothing)`: never sticks, the wheel creeps.
     Smooth,
+    /// Karnopp stick-slip: the column can stop and stay stopped below breakaway.
+    StickSlip,
 }
 
 /// Parameters of the column friction, at the column.
@@ -55,7 +57,7 @@ pub struct FrictionParams {
 impl Default for FrictionParams {
     fn default() -> Self {
         FrictionParams {
-            model: FrictionModel::StickSlip,
+            model: FrictionModel::Smooth,
             coulomb_nm: 1.0,
             breakaway_nm: 1.2,
             stribeck_radps: 0.1,
@@ -67,10 +69,10 @@ impl Default for FrictionParams {
 }
 
 impl FrictionParams {
-    /// The old smoothed-Coulomb friction with the same sliding level.
-    pub fn smooth() -> Self {
+    /// Karnopp stick-slip with the default levels.
+    pub fn stick_slip() -> Self {
         FrictionParams {
-            model: FrictionModel::Smooth,
+            model: FrictionModel::StickSlip,
             ..FrictionParams::default()
         }
     }

@@ -23,7 +23,8 @@ pub struct EpsParams {
     pub column_inertia_kg_m2: f64,
     /// Viscous damping below the torsion bar, reflected to the column (motor, gear, rack).
     pub column_damping_nm_s_per_rad: f64,
-    /// Friction of column and rack at the column: stick-slip by default (see [`FrictionParams`]).
+    /// Friction of column and rack at the column: smoothed Coulomb by default, stick-slip
+    /// selectable (see [`FrictionParams`]).
     pub friction: FrictionParams,
     /// Motor current-loop lag, first order.
     pub motor_lag_s: f64,
