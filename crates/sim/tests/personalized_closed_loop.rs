@@ -168,8 +168,8 @@ fn released_at_35_kph_returns_within_10_deg_in_3_s_on_every_road() {
                 "{style:?} mu {mu}: overshoot {}",
                 m.overshoot_deg
             );
-            // Hands off after the return: no sustained oscillation in the last second (the run ends 5 s
-            // after the release).
+            // Hands off after the return: no sustained oscillation in the last second (the run ends
+            // 20.5 s after the release).
             let end = r.trace.last().map(|s| s.time_s).unwrap_or(0.0);
             let (peak, swing) = tail_motion(&r, end - 1.0, end);
             assert!(

@@ -35,8 +35,8 @@ pub struct FrictionParams {
     /// <= 1.25 Nm, pinion 0.6-1.3 Nm.
     pub coulomb_nm: f64,
     /// Breakaway (static) friction, the most the column holds before it slips; stick-slip only.
-    /// 1.2 times the sliding level, within the 1.1-1.5 textbook ratio for lubricated metal
-    /// contacts and under the 1.25 Nm service limit on column rotating torque.
+    /// 1.2 times the sliding level: within the 10-50 % excess friction-modelling texts give,
+    /// and under the 1.25 Nm service limit on column rotating torque. Not measured.
     pub breakaway_nm: f64,
     /// Stribeck rate: sliding friction falls from breakaway to the Coulomb level as
     /// `exp(-(rate / stribeck)^2)` (the LuGre steady-state curve); stick-slip only.
