@@ -3,7 +3,7 @@
 //! parameter sources: `docs/plant.md`.
 //!
 //! Karnopp (1985): outside a small velocity window the column slides and friction is the Coulomb
-//! level against the motion. Inside the window the column sticks: friction is whatever holds it,
+//! level against the motion, plus a Stribeck rise toward breakaway at low speed. Inside the window the column sticks: friction is whatever holds it,
 //! up to the breakaway (static) level. Here the holding torque also brings the residual rate in the
 //! window to zero with a short time constant, so a stuck column does not drift, and it never pushes
 //! the column along (friction only dissipates). [`FrictionParams::torque_nm`] is a pure function
@@ -43,8 +43,8 @@ pub struct FrictionParams {
     pub stribeck_radps: f64,
     /// Column rate below which the column may stick (Karnopp window); stick-slip only. Wider than
     /// the rate change of one 1 ms step under any torque the friction can hold
-    /// ((breakaway + coulomb) / column inertia * 1 ms = 0.014 rad/s), so a column slowing to a
-    /// stop is always caught.
+    /// (2 breakaway / column inertia * 1 ms = 0.015 rad/s), so a column slowing to a stop is
+    /// always caught.
     pub stick_window_radps: f64,
     /// Time constant with which a stuck column's rate is brought to zero; stick-slip only. Slow
     /// enough for RK4 at 1 ms (rate 200 1/s), fast enough that the drift in the window is
