@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 #[serde(rename_all = "kebab-case")]
 pub enum FrictionModel {
     /// Smoothed Coulomb, `coulomb * tanh(rate / smoothing)`: never sticks, the wheel creeps. The
-    /// default until the personalized controller meets its return bars with stick-slip.
+    /// default until the three bars that stick-slip fails today pass (`docs/plant.md`).
     #[default]
     Smooth,
     /// Karnopp stick-slip: the column can stop and stay stopped below breakaway.
