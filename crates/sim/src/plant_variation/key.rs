@@ -10,7 +10,7 @@ use std::str::FromStr;
 pub enum VariationKey {
     /// Both axles' cornering stiffness.
     TireStiffness,
-    /// The column and rack friction.
+    /// The column and rack friction (sliding and breakaway levels alike).
     ColumnFriction,
     /// Vehicle mass (the yaw inertia is a key of its own).
     Mass,
@@ -58,7 +58,10 @@ impl VariationKey {
                 v.front_cornering_stiffness_n_per_rad *= factor;
                 v.rear_cornering_stiffness_n_per_rad *= factor;
             }
-            VariationKey::ColumnFriction => plant.eps.coulomb_friction_nm *= factor,
+            VariationKey::ColumnFriction => {
+                plant.eps.friction.coulomb_nm *= factor;
+                plant.eps.friction.breakaway_nm *= factor;
+            }
             VariationKey::Mass => v.mass_kg *= factor,
             VariationKey::YawInertia => v.yaw_inertia_kg_m2 *= factor,
             VariationKey::SteeringRatio => v.steering_ratio *= factor,
