@@ -134,13 +134,15 @@ fn sample_of(plant: &Plant, time_s: f64, hand_torque_nm: f64, signals: &FeelSign
         intensity_mps2: signals.intensity_mps2,
         intended_torque_nm: signals.intended_torque_nm,
         target_steering_wheel_angle_rad: signals.target_steering_wheel_angle_rad,
-        ecu_torsion_bar_torque_nm: f64::NAN,
-        ecu_steering_wheel_angle_rad: f64::NAN,
-        ecu_steering_wheel_rate_radps: f64::NAN,
-        ecu_speed_mps: f64::NAN,
-        ecu_lateral_accel_mps2: f64::NAN,
-        ecu_yaw_rate_radps: f64::NAN,
-        assist_command_nm: f64::NAN,
+        // Until the controller's first step has run (the first row), the ECU columns carry the
+        // true signals and no command; every later row overwrites them with what it was given.
+        ecu_torsion_bar_torque_nm: o.torsion_bar_torque_nm,
+        ecu_steering_wheel_angle_rad: s.steering.steering_wheel_angle_rad,
+        ecu_steering_wheel_rate_radps: s.steering.steering_wheel_rate_radps,
+        ecu_speed_mps: s.body.vx_mps,
+        ecu_lateral_accel_mps2: o.lateral_accel_mps2,
+        ecu_yaw_rate_radps: s.body.yaw_rate_radps,
+        assist_command_nm: 0.0,
     }
 }
 

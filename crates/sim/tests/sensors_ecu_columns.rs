@@ -214,7 +214,8 @@ fn ideal_ecu_columns_are_the_true_signals_of_the_previous_millisecond() {
         "yaw_rate_radps",
     ] {
         let (ecu, truth) = (log.col(&format!("ecu_{name}")), log.col(name));
-        assert!(ecu[0].is_nan(), "{name}: row 0 is before any step");
+        // Row 0 is before any step: it carries the true signals of that row.
+        assert!((ecu[0] - truth[0]).abs() <= 5.1e-7, "{name}: row 0");
         for m in 1..ecu.len() {
             // The truth columns carry six decimals.
             assert!((ecu[m] - truth[m - 1]).abs() <= 5.1e-7, "{name} row {m}");

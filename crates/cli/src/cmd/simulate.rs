@@ -9,7 +9,7 @@ use steerfeel_demo::run_plots::{write_run_plots, FeelTarget};
 use steerfeel_io::write_atomic;
 use steerfeel_sim::controller::personalized::core_vehicle_parameters;
 use steerfeel_sim::controller::{
-    BaselineController, EpsController, PersonalizedController, PersonalizedMpcController,
+    BaselineController, EpsController, NoAssist, PersonalizedController, PersonalizedMpcController,
     RecognizingController,
 };
 use steerfeel_sim::driver::style_params::StyleParams;
@@ -35,6 +35,7 @@ const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario course --driver-style aggressive --seed 7 --out course.csv
   steerfeel simulate --scenario sine-steer --frequency-hz 2 --relaxation-length-m 0.5 --out sine.csv
   steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv
+  steerfeel simulate --scenario dlc --controller none --out unassisted.csv
   steerfeel simulate --scenario on-center --controller personalized --tracker mpc --out oc.csv
   steerfeel simulate --scenario on-center --controller personalized --style conservative \\
       --out oc.csv --plot plots
@@ -149,6 +150,8 @@ pub enum ControllerArg {
     Baseline,
     /// The personalized steering-feel controller (steerfeel-core).
     Personalized,
+    /// No assist: the motor is off, as in an EPS failure; the driver steers the bare rack.
+    None,
 }
 
 /// The personalized controller's steering-position tracker.
@@ -237,7 +240,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             None => SensorConfig::for_mode(args.sensors.into()),
         },
     };
-    if args.controller == ControllerArg::Baseline
+    if args.controller != ControllerArg::Personalized
         && (args.style.is_some() || args.tracker != TrackerArg::Pid)
     {
         bail!("--style and --tracker apply to --controller personalized only");
@@ -296,6 +299,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             (ControllerArg::Baseline, _) => {
                 (Box::new(BaselineController::default()), CsvColumns::Plant)
             }
+            (ControllerArg::None, _) => (Box::new(NoAssist), CsvColumns::Plant),
             (ControllerArg::Personalized, TrackerArg::Pid) => (
                 Box::new(PersonalizedController::new(&calibration, feel_style)?),
                 CsvColumns::WithFeelSignals,
