@@ -104,6 +104,9 @@ impl<'a> ClosedLoop<'a> {
         trace.push(sample_of(&self.plant, self.time_s, 0.0, &FeelSignals::NONE));
         for i in 0..steps {
             let row = self.step(options.speed_control);
+            if i == 0 {
+                first_computed(&mut trace[0], &row);
+            }
             if (i + 1) % every == 0 {
                 trace.push(row);
             }
@@ -134,8 +137,7 @@ fn sample_of(plant: &Plant, time_s: f64, hand_torque_nm: f64, signals: &FeelSign
         intensity_mps2: signals.intensity_mps2,
         intended_torque_nm: signals.intended_torque_nm,
         target_steering_wheel_angle_rad: signals.target_steering_wheel_angle_rad,
-        // Until the controller's first step has run (the first row), the ECU columns carry the
-        // true signals and no command; every later row overwrites them with what it was given.
+        // Overwritten with what the controller was given (`log_ecu`, `first_computed`).
         ecu_torsion_bar_torque_nm: o.torsion_bar_torque_nm,
         ecu_steering_wheel_angle_rad: s.steering.steering_wheel_angle_rad,
         ecu_steering_wheel_rate_radps: s.steering.steering_wheel_rate_radps,
@@ -144,6 +146,22 @@ fn sample_of(plant: &Plant, time_s: f64, hand_torque_nm: f64, signals: &FeelSign
         ecu_yaw_rate_radps: s.body.yaw_rate_radps,
         assist_command_nm: 0.0,
     }
+}
+
+/// The row at t = 0 comes before any step: it takes what the first step computed from the state at
+/// t = 0 (the ECU's reading, its command and its feel signals), so every logged cell is finite.
+fn first_computed(initial: &mut Sample, first: &Sample) {
+    initial.target_intensity_mps2 = first.target_intensity_mps2;
+    initial.intensity_mps2 = first.intensity_mps2;
+    initial.intended_torque_nm = first.intended_torque_nm;
+    initial.target_steering_wheel_angle_rad = first.target_steering_wheel_angle_rad;
+    initial.ecu_torsion_bar_torque_nm = first.ecu_torsion_bar_torque_nm;
+    initial.ecu_steering_wheel_angle_rad = first.ecu_steering_wheel_angle_rad;
+    initial.ecu_steering_wheel_rate_radps = first.ecu_steering_wheel_rate_radps;
+    initial.ecu_speed_mps = first.ecu_speed_mps;
+    initial.ecu_lateral_accel_mps2 = first.ecu_lateral_accel_mps2;
+    initial.ecu_yaw_rate_radps = first.ecu_yaw_rate_radps;
+    initial.assist_command_nm = first.assist_command_nm;
 }
 
 /// Logs what the controller was given in a step and what it commanded.
