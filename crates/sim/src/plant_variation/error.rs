@@ -1,14 +1,12 @@
 //! Why a plant-variation list was refused.
 
-use super::key::VariationKey;
-
 /// A plant variation that cannot be applied; each names the offending key or item.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PlantVariationError {
     /// Not a `KEY=FACTOR` item.
     #[error("plant variation `{0}` is not KEY=FACTOR[,KEY=FACTOR...]")]
     Malformed(String),
-    /// The key is not one of [`VariationKey::ALL`].
+    /// The key is not one of `VariationKey::ALL`.
     #[error("unknown plant-variation key `{key}`; known keys: {known}")]
     UnknownKey {
         /// The key as given.
@@ -24,13 +22,4 @@ pub enum PlantVariationError {
         /// The factor as given.
         value: String,
     },
-}
-
-impl PlantVariationError {
-    pub(super) fn unknown(key: &str) -> Self {
-        Self::UnknownKey {
-            key: key.to_string(),
-            known: VariationKey::ALL.map(VariationKey::name).join(", "),
-        }
-    }
 }

@@ -95,6 +95,9 @@ impl FromStr for VariationKey {
         VariationKey::ALL
             .into_iter()
             .find(|k| k.name() == text)
-            .ok_or_else(|| PlantVariationError::unknown(text))
+            .ok_or_else(|| PlantVariationError::UnknownKey {
+                key: text.to_string(),
+                known: VariationKey::ALL.map(VariationKey::name).join(", "),
+            })
     }
 }
