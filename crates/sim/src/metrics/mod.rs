@@ -1,4 +1,4 @@
-//! Per-scenario metrics, computed from a [`Scenario`] and its [`Trace`], serialized as one
+//! Per-scenario metrics, computed from a [`Scenario`] and its [`Trace`](crate::trace::Trace), serialized as one
 //! flat JSON object with unit-suffixed keys. Exact definitions: `docs/metrics.md`.
 //!
 //! [`compute`] picks the metric set from the scenario kind: on-center loop metrics, double

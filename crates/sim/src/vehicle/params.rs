@@ -1,5 +1,5 @@
 //! Vehicle parameters, presets and TOML loading. The derived linear handling figures come from
-//! `steerfeel-core`'s [`SingleTrack`], which this implements.
+//! `steerfeel-core`'s [`SingleTrack`](steerfeel_core::SingleTrack), which this implements.
 
 use serde::{Deserialize, Serialize};
 use std::path::Path;
