@@ -6,6 +6,9 @@ use crate::vehicle::body::body_rates;
 use crate::vehicle::{BodyState, RoadSurface, VehicleParams};
 use serde::Serialize;
 
+mod understeer;
+pub use understeer::{fit_understeer_gradient, UndersteerFit, UndersteerFitError, UndersteerFits};
+
 /// Measured signals of a log, on one time base, in SI units.
 #[derive(Debug, Clone, Default)]
 pub struct ReplayLog {
@@ -64,6 +67,65 @@ pub fn replay_yaw_rate(
     vehicle: &VehicleParams,
     log: &ReplayLog,
 ) -> Result<ReplayReport, ReplayError> {
+    replay_with_prediction(vehicle, log).map(|(report, _)| report)
+}
+
+/// [`replay_yaw_rate`], also returning the offset-corrected yaw-rate prediction at every sample.
+fn replay_with_prediction(
+    vehicle: &VehicleParams,
+    log: &ReplayLog,
+) -> Result<(ReplayReport, Vec<f64>), ReplayError> {
+    check_log(log)?;
+    let n = log.time_s.len();
+    // The model is linear in the angle offset in the linear tire range; simulate the response to
+    // the raw angle and to a unit offset, then fit both offsets at once.
+    let raw = simulate(vehicle, log, 0.0);
+    let unit = 1.0_f64.to_radians();
+    let shifted = simulate(vehicle, log, unit);
+    let g: Vec<f64> = shifted.iter().zip(&raw).map(|(a, b)| a - b).collect();
+    // Fit e = r_meas - r_raw = c * g + b (c in degrees of angle offset, b the yaw bias).
+    let e: Vec<f64> = log
+        .yaw_rate_radps
+        .iter()
+        .zip(&raw)
+        .map(|(m, p)| m - p)
+        .collect();
+    let (c, b) = least_squares_2(&g, &e);
+    let pred: Vec<f64> = raw.iter().zip(&g).map(|(p, gi)| p + c * gi + b).collect();
+    let mean_meas = mean(&log.yaw_rate_radps);
+    let mut ss_res = 0.0;
+    let mut ss_tot = 0.0;
+    let mut err_max: f64 = 0.0;
+    for (m, p) in log.yaw_rate_radps.iter().zip(&pred) {
+        ss_res += (m - p).powi(2);
+        ss_tot += (m - mean_meas).powi(2);
+        err_max = err_max.max((m - p).abs());
+    }
+    // Gain: regress measured on the offset-corrected prediction (both about their means).
+    let model_corrected: Vec<f64> = pred.iter().map(|p| p - b).collect();
+    let (gain, _) = least_squares_2(&model_corrected, &log.yaw_rate_radps);
+    let report = ReplayReport {
+        vehicle: vehicle.name.clone(),
+        samples: n,
+        angle_offset_deg: c,
+        yaw_rate_bias_degps: b.to_degrees(),
+        yaw_rate_rms_degps: (ss_tot / n as f64).sqrt().to_degrees(),
+        error_rms_degps: (ss_res / n as f64).sqrt().to_degrees(),
+        error_max_degps: err_max.to_degrees(),
+        r_squared: 1.0 - ss_res / ss_tot.max(f64::MIN_POSITIVE),
+        gain_measured_over_model: gain,
+    };
+    Ok((report, pred))
+}
+
+/// The model's yaw rate for the log's speed and steering angle, with no sensor offsets: what the
+/// replay compares with the measured yaw rate before it fits the offsets.
+pub fn model_yaw_rate(vehicle: &VehicleParams, log: &ReplayLog) -> Result<Vec<f64>, ReplayError> {
+    check_log(log)?;
+    Ok(simulate(vehicle, log, 0.0))
+}
+
+fn check_log(log: &ReplayLog) -> Result<(), ReplayError> {
     let n = log.time_s.len();
     if n < 10
         || log.speed_mps.len() != n
@@ -92,44 +154,7 @@ pub fn replay_yaw_rate(
             });
         }
     }
-    // The model is linear in the angle offset in the linear tire range; simulate the response to
-    // the raw angle and to a unit offset, then fit both offsets at once.
-    let raw = simulate(vehicle, log, 0.0);
-    let unit = 1.0_f64.to_radians();
-    let shifted = simulate(vehicle, log, unit);
-    let g: Vec<f64> = shifted.iter().zip(&raw).map(|(a, b)| a - b).collect();
-    // Fit e = r_meas - r_raw = c * g + b (c in degrees of angle offset, b the yaw bias).
-    let e: Vec<f64> = log
-        .yaw_rate_radps
-        .iter()
-        .zip(&raw)
-        .map(|(m, p)| m - p)
-        .collect();
-    let (c, b) = least_squares_2(&g, &e);
-    let pred: Vec<f64> = raw.iter().zip(&g).map(|(p, gi)| p + c * gi + b).collect();
-    let mean_meas = mean(&log.yaw_rate_radps);
-    let mut ss_res = 0.0;
-    let mut ss_tot = 0.0;
-    let mut err_max: f64 = 0.0;
-    for (m, p) in log.yaw_rate_radps.iter().zip(&pred) {
-        ss_res += (m - p).powi(2);
-        ss_tot += (m - mean_meas).powi(2);
-        err_max = err_max.max((m - p).abs());
-    }
-    // Gain: regress measured on the offset-corrected prediction (both about their means).
-    let model_corrected: Vec<f64> = pred.iter().map(|p| p - b).collect();
-    let (gain, _) = least_squares_2(&model_corrected, &log.yaw_rate_radps);
-    Ok(ReplayReport {
-        vehicle: vehicle.name.clone(),
-        samples: n,
-        angle_offset_deg: c,
-        yaw_rate_bias_degps: b.to_degrees(),
-        yaw_rate_rms_degps: (ss_tot / n as f64).sqrt().to_degrees(),
-        error_rms_degps: (ss_res / n as f64).sqrt().to_degrees(),
-        error_max_degps: err_max.to_degrees(),
-        r_squared: 1.0 - ss_res / ss_tot.max(f64::MIN_POSITIVE),
-        gain_measured_over_model: gain,
-    })
+    Ok(())
 }
 
 fn simulate(vehicle: &VehicleParams, log: &ReplayLog, angle_offset_rad: f64) -> Vec<f64> {
