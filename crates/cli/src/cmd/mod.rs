@@ -8,3 +8,4 @@ pub mod simulate;
 pub mod train;
 pub mod tune;
 pub mod vehicle;
+pub mod vehicle_check_log;

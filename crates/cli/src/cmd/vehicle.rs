@@ -34,6 +34,10 @@ pub enum VehicleCommand {
     /// be complete; an unknown or missing section or key is refused by name.
     #[command(after_help = CALIBRATION_EXAMPLES)]
     Calibration(CalibrationArgs),
+    /// Replay a real car's log through a vehicle: yaw-rate prediction after fitting the sensor
+    /// offsets, and the understeer gradient fitted from the log with 95 % intervals.
+    #[command(after_help = super::vehicle_check_log::EXAMPLES)]
+    CheckLog(super::vehicle_check_log::CheckLogArgs),
 }
 
 /// Arguments of `vehicle calibration`.
@@ -82,6 +86,7 @@ pub fn run(cmd: VehicleCommand) -> Result<()> {
     match cmd {
         VehicleCommand::Info(args) => info(&args),
         VehicleCommand::Calibration(args) => calibration(&args),
+        VehicleCommand::CheckLog(args) => super::vehicle_check_log::check_log(&args),
     }
 }
 
