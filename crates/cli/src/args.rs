@@ -3,6 +3,7 @@
 use clap::ValueEnum;
 use steerfeel_core::recognizer::RecognizerMode;
 use steerfeel_core::Style;
+use steerfeel_sim::driver::ArmModel;
 use steerfeel_sim::scenario::ScenarioKind;
 use steerfeel_sim::sensors::SensorMode;
 
@@ -96,6 +97,35 @@ impl From<SensorsArg> for SensorMode {
     }
 }
 
+/// The path-following driver's arm law on the command line.
+#[derive(Clone, Copy, ValueEnum, PartialEq, Eq, Debug)]
+pub enum DriverArmArg {
+    /// The earlier arm: stiffness, damping and a feedforward of the felt torque (an angle servo,
+    /// steers the same path whatever the assist).
+    Servo,
+    /// Torque-aware arm: a grip-dependent spring and damper about the intended angle, no
+    /// feedforward; the wheel torque deflects it (docs/driver.md).
+    Impedance,
+}
+
+impl From<DriverArmArg> for ArmModel {
+    fn from(a: DriverArmArg) -> ArmModel {
+        match a {
+            DriverArmArg::Servo => ArmModel::Servo,
+            DriverArmArg::Impedance => ArmModel::Impedance,
+        }
+    }
+}
+
+impl From<ArmModel> for DriverArmArg {
+    fn from(a: ArmModel) -> DriverArmArg {
+        match a {
+            ArmModel::Servo => DriverArmArg::Servo,
+            ArmModel::Impedance => DriverArmArg::Impedance,
+        }
+    }
+}
+
 impl From<SensorMode> for SensorsArg {
     fn from(s: SensorMode) -> SensorsArg {
         match s {
@@ -114,6 +144,10 @@ mod tests {
         for s in StyleArg::value_variants() {
             let name = s.to_possible_value().map(|v| v.get_name().to_string());
             assert_eq!(name.as_deref(), Some(Style::from(*s).name()));
+        }
+        for a in DriverArmArg::value_variants() {
+            let name = a.to_possible_value().map(|v| v.get_name().to_string());
+            assert_eq!(name.as_deref(), Some(ArmModel::from(*a).name()));
         }
         for k in ScenarioArg::value_variants() {
             let name = k.to_possible_value().map(|v| v.get_name().to_string());

@@ -6,7 +6,7 @@ mod driver_support;
 
 use driver_support::{run, G, IS, LF, LR};
 use steerfeel_core::Style;
-use steerfeel_sim::driver::{DriverContext, StyleParams};
+use steerfeel_sim::driver::{ArmModel, DriverContext, StyleParams};
 use steerfeel_sim::metrics::{compute, VehicleFootprint};
 use steerfeel_sim::scenario::double_lane_change::double_lane_change;
 use steerfeel_sim::scenario::on_center::on_center_path;
@@ -67,7 +67,9 @@ fn arc_scenario(radius_m: f64, speed_mps: f64, control: SpeedControl) -> Scenari
         initial_pose: Pose::default(),
         path: Some(path),
         cones: vec![],
-        driver: DriverSpec::PathFollower,
+        driver: DriverSpec::PathFollower {
+            arm: ArmModel::default(),
+        },
         analysis_start_s: 0.0,
         analysis_end_s: f64::INFINITY,
     }

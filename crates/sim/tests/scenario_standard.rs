@@ -29,7 +29,7 @@ fn every_kind_builds_a_sane_default() {
             "{name}"
         );
         assert!(sc.initial_speed_mps >= 0.0);
-        if let DriverSpec::PathFollower = sc.driver {
+        if let DriverSpec::PathFollower { .. } = sc.driver {
             assert!(sc.path.is_some(), "{name}");
         }
     }

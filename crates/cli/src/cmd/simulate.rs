@@ -13,6 +13,7 @@ use steerfeel_sim::controller::{
     RecognizingController,
 };
 use steerfeel_sim::driver::style_params::StyleParams;
+use steerfeel_sim::driver::ArmModel;
 use steerfeel_sim::eps::{EpsParams, FrictionModel, FrictionParams};
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::plant_variation::PlantVariation;
@@ -25,7 +26,7 @@ use steerfeel_sim::sensors::{SensorConfig, SensorMode};
 use steerfeel_sim::trace::{trace_to_csv, CsvColumns};
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
-use crate::args::{ModeArg, ScenarioArg, SensorsArg, StyleArg};
+use crate::args::{DriverArmArg, ModeArg, ScenarioArg, SensorsArg, StyleArg};
 
 const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario dlc --out dlc.csv
@@ -36,6 +37,7 @@ const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario sine-steer --frequency-hz 2 --relaxation-length-m 0.5 --out sine.csv
   steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv
   steerfeel simulate --scenario dlc --controller none --out unassisted.csv
+  steerfeel simulate --scenario dlc --controller none --driver-arm servo --out unassisted-servo.csv
   steerfeel simulate --scenario on-center --controller personalized --tracker mpc --out oc.csv
   steerfeel simulate --scenario on-center --controller personalized --style conservative \\
       --out oc.csv --plot plots
@@ -71,6 +73,10 @@ pub struct SimulateArgs {
     /// Style of the path-following driver (its typical latent parameters).
     #[arg(long, value_enum, default_value_t = StyleArg::Normal)]
     driver_style: StyleArg,
+    /// Arm law of the path-following driver: the torque-aware impedance arm, or the earlier
+    /// angle servo (to reproduce figures made with it).
+    #[arg(long, value_enum, default_value_t = DriverArmArg::from(ArmModel::default()))]
+    driver_arm: DriverArmArg,
     /// Seed of the driver's steering noise.
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -198,6 +204,8 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         standard_scenario(kind, &ctx, &style, speed_mps)
     }
     .with_context(|| format!("scenario `{}`", kind.name()))?;
+    let mut scenario = scenario;
+    scenario.set_driver_arm(args.driver_arm.into());
     if let Some(v_crit) = vehicle.critical_speed_mps() {
         if scenario.nominal_speed_mps() > v_crit || kind == ScenarioKind::Course {
             eprintln!(

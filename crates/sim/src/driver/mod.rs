@@ -10,6 +10,7 @@
 //! - [`StyleParams`]: the latent style parameters each driver is drawn with.
 
 pub mod angle_profile;
+pub mod arm;
 pub mod context;
 pub mod delay_line;
 pub mod hands_off;
@@ -20,6 +21,7 @@ pub mod steering_robot;
 pub mod style_params;
 
 pub use angle_profile::{AngleProfile, ProfileSegment};
+pub use arm::{ArmModel, GripConfig};
 pub use context::DriverContext;
 pub use hands_off::HandsOff;
 pub use path_follower::{PathFollower, PathFollowerConfig, PathFollowerTerms};

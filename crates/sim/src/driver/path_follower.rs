@@ -59,12 +59,14 @@
 //! all three styles drive the ISO 3888-1 double lane change at 60 km/h on mu 1 without a cone
 //! (`tests/driver_closed_loop.rs`), at peak torques of 5-6 Nm, and stay stable on snow.
 
+use super::arm::{self, ArmModel, GripConfig};
 use super::context::DriverContext;
 use super::delay_line::DelayLine;
 use super::noise::ColoredNoise;
 use super::speed_planner::SpeedPlanner;
 use super::style_params::StyleParams;
 use super::{Driver, DriverCommand, DriverObservation};
+use crate::identification::SumOfSines;
 use crate::scenario::path::{wrap_angle_rad, Path};
 use serde::Serialize;
 
@@ -101,12 +103,16 @@ pub struct PathFollowerConfig {
     pub min_gain_speed_mps: f64,
     /// Neuromuscular lag time constant.
     pub neuromuscular_lag_s: f64,
-    /// Arm stiffness on the wheel.
+    /// Arm law: the old angle servo or the torque-aware impedance ([`ArmModel`]).
+    pub arm: ArmModel,
+    /// Servo arm only: arm stiffness on the wheel.
     pub arm_stiffness_nm_per_rad: f64,
-    /// Arm damping on the wheel.
+    /// Servo arm only: arm damping on the wheel.
     pub arm_damping_nm_s_per_rad: f64,
-    /// Share of the felt torsion-bar torque fed forward (0 = pure stiffness, < 1 for stability).
+    /// Servo arm only: share of the felt torsion-bar torque fed forward (< 1 for stability).
     pub torque_feedforward_gain: f64,
+    /// Impedance arm only: damping and what sets the grip (the stiffnesses are the style's).
+    pub grip: GripConfig,
     /// Low-pass time constant of the felt torque.
     pub felt_torque_lag_s: f64,
     /// Largest torque a driver puts on the rim.
@@ -145,10 +151,12 @@ impl Default for PathFollowerConfig {
             near_integral_gain_per_s2: 0.1,
             min_gain_speed_mps: 3.0,
             neuromuscular_lag_s: 0.1,
+            arm: ArmModel::default(),
             arm_stiffness_nm_per_rad: 40.0,
             arm_damping_nm_s_per_rad: 3.0,
             torque_feedforward_gain: 0.8,
             felt_torque_lag_s: 0.1,
+            grip: GripConfig::default(),
             max_hand_torque_nm: 40.0,
             noise_correlation_s: 0.5,
             slip_perception_lag_s: 0.1,
@@ -199,6 +207,12 @@ pub struct PathFollowerTerms {
     pub commanded_angle_rad: f64,
     /// Hand torque.
     pub hand_torque_nm: f64,
+    /// Grip of the impedance arm, 0 relaxed to 1 firm (0 with the servo arm).
+    pub grip: f64,
+    /// Identification forcing added to the intended angle (0 without one).
+    pub forcing_rad: f64,
+    /// Steering noise (remnant) added to the intended angle.
+    pub noise_rad: f64,
     /// Speed the driver wants.
     pub target_speed_mps: f64,
 }
@@ -240,6 +254,14 @@ pub struct PathFollower {
     activation_rad: f64,
     commanded_rad: f64,
     felt_torque_nm: f64,
+    /// Grip of the impedance arm (0 relaxed, 1 firm).
+    grip: f64,
+    /// Per-step coefficient of the grip lag.
+    grip_coefficient: f64,
+    /// Optional sum-of-sines added to the intended angle (loop identification).
+    forcing: Option<SumOfSines>,
+    /// Time since the start, for the forcing.
+    time_s: f64,
     terms: PathFollowerTerms,
 }
 
@@ -283,8 +305,20 @@ impl PathFollower {
             activation_rad: 0.0,
             commanded_rad: 0.0,
             felt_torque_nm: 0.0,
+            grip: 0.0,
+            grip_coefficient: 0.0,
+            forcing: None,
+            time_s: 0.0,
             terms: PathFollowerTerms::default(),
         }
+    }
+
+    /// Adds `forcing` to the intended angle, where the driver's feedback paths join: with it the
+    /// driver-vehicle loop can be identified broken at that point
+    /// ([`crate::identification`]). The forcing is a known input, not part of the driver.
+    pub fn with_intent_forcing(mut self, forcing: SumOfSines) -> PathFollower {
+        self.forcing = Some(forcing);
+        self
     }
 
     /// The terms of the last step.
@@ -442,7 +476,12 @@ impl Driver for PathFollower {
         }
         self.integral_rad += k_int * seen.near_error_rad * dt;
         let intended = proportional + self.integral_rad;
-        let noisy = intended + self.noise_rad;
+        let forcing = self
+            .forcing
+            .as_ref()
+            .map_or(0.0, |f| f.value_at(self.time_s));
+        self.time_s += dt;
+        let noisy = intended + self.noise_rad + forcing;
 
         if dt != self.coefficient_dt_s {
             // exp() only when the step changes: the runner's step is fixed.
@@ -455,6 +494,7 @@ impl Driver for PathFollower {
                 1.0 - (-dt / c.felt_torque_lag_s.max(1e-6)).exp(),
             );
             self.smoothing_coefficient = 1.0 - (-dt / smoothing.max(1e-6)).exp();
+            self.grip_coefficient = 1.0 - (-dt / c.grip.lag_s.max(1e-6)).exp();
         }
         let (a, b) = self.lag_coefficients;
         let previous = self.commanded_rad;
@@ -468,12 +508,23 @@ impl Driver for PathFollower {
         } else {
             0.0
         };
-        self.felt_torque_nm += b * (obs.torsion_bar_torque_nm - self.felt_torque_nm);
-
-        let torque = c.arm_stiffness_nm_per_rad
-            * (self.commanded_rad - obs.steering_wheel_angle_rad)
-            + c.arm_damping_nm_s_per_rad * (commanded_rate - obs.steering_wheel_rate_radps)
-            + c.torque_feedforward_gain * self.felt_torque_nm;
+        let angle_error = self.commanded_rad - obs.steering_wheel_angle_rad;
+        let rate_error = commanded_rate - obs.steering_wheel_rate_radps;
+        let torque = match c.arm {
+            ArmModel::Servo => {
+                self.felt_torque_nm += b * (obs.torsion_bar_torque_nm - self.felt_torque_nm);
+                c.arm_stiffness_nm_per_rad * angle_error
+                    + c.arm_damping_nm_s_per_rad * rate_error
+                    + c.torque_feedforward_gain * self.felt_torque_nm
+            }
+            ArmModel::Impedance => {
+                // The wheel torque is felt only as the arm's deflection: nothing cancels it.
+                let demand =
+                    arm::grip_demand(obs.lateral_accel_mps2, self.slip_rad, &self.style, &c.grip);
+                self.grip += self.grip_coefficient * (demand - self.grip);
+                arm::impedance_torque_nm(angle_error, rate_error, self.grip, &self.style, &c.grip)
+            }
+        };
         let torque = torque.clamp(-c.max_hand_torque_nm, c.max_hand_torque_nm);
 
         // The delayed percept changes only at perception instants: plan speed only then.
@@ -494,6 +545,9 @@ impl Driver for PathFollower {
         self.terms.damping_rad = damping;
         self.terms.commanded_angle_rad = self.commanded_rad;
         self.terms.hand_torque_nm = torque;
+        self.terms.grip = self.grip;
+        self.terms.forcing_rad = forcing;
+        self.terms.noise_rad = self.noise_rad;
         self.terms.target_speed_mps = target_speed;
         DriverCommand {
             hand_torque_nm: torque,

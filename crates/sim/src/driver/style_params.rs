@@ -39,6 +39,10 @@ pub struct StyleParams {
     pub max_brake_mps2: f64,
     /// Standard deviation of the steering-wheel angle noise added to the intended angle.
     pub steering_noise_rad: f64,
+    /// Arm stiffness on the wheel with a relaxed grip (impedance arm only).
+    pub arm_stiffness_relaxed_nm_per_rad: f64,
+    /// Arm stiffness on the wheel with a firm grip, muscles co-contracted (impedance arm only).
+    pub arm_stiffness_firm_nm_per_rad: f64,
 }
 
 fn serialize_style<S: Serializer>(style: &Style, s: S) -> Result<S::Ok, S::Error> {
@@ -73,6 +77,8 @@ struct StyleDistribution {
     max_accel_mps2: Spread,
     max_brake_mps2: Spread,
     steering_noise_rad: Spread,
+    arm_stiffness_relaxed_nm_per_rad: Spread,
+    arm_stiffness_firm_nm_per_rad: Spread,
 }
 
 const KPH: f64 = 1.0 / 3.6;
@@ -88,6 +94,8 @@ fn distribution(style: Style) -> StyleDistribution {
             max_accel_mps2: sp(2.5, 0.4, 0.5, 4.0),
             max_brake_mps2: sp(4.0, 0.6, 1.0, 7.0),
             steering_noise_rad: sp(0.8f64.to_radians(), 0.2f64.to_radians(), 0.0, 0.05),
+            arm_stiffness_relaxed_nm_per_rad: sp(45.0, 5.0, 15.0, 80.0),
+            arm_stiffness_firm_nm_per_rad: sp(130.0, 15.0, 60.0, 250.0),
         },
         Style::Normal => StyleDistribution {
             lateral_accel_tolerance_mps2: sp(3.0, 0.45, 1.2, 8.0),
@@ -98,6 +106,8 @@ fn distribution(style: Style) -> StyleDistribution {
             max_accel_mps2: sp(1.8, 0.3, 0.5, 4.0),
             max_brake_mps2: sp(3.0, 0.5, 1.0, 7.0),
             steering_noise_rad: sp(0.5f64.to_radians(), 0.15f64.to_radians(), 0.0, 0.05),
+            arm_stiffness_relaxed_nm_per_rad: sp(40.0, 5.0, 15.0, 80.0),
+            arm_stiffness_firm_nm_per_rad: sp(120.0, 15.0, 60.0, 250.0),
         },
         Style::Conservative => StyleDistribution {
             lateral_accel_tolerance_mps2: sp(2.0, 0.3, 1.2, 8.0),
@@ -108,6 +118,8 @@ fn distribution(style: Style) -> StyleDistribution {
             max_accel_mps2: sp(1.2, 0.25, 0.5, 4.0),
             max_brake_mps2: sp(2.2, 0.4, 1.0, 7.0),
             steering_noise_rad: sp(0.35f64.to_radians(), 0.1f64.to_radians(), 0.0, 0.05),
+            arm_stiffness_relaxed_nm_per_rad: sp(35.0, 5.0, 15.0, 80.0),
+            arm_stiffness_firm_nm_per_rad: sp(110.0, 15.0, 60.0, 250.0),
         },
     }
 }
@@ -130,6 +142,8 @@ impl StyleParams {
             max_accel_mps2: d.max_accel_mps2.mean,
             max_brake_mps2: d.max_brake_mps2.mean,
             steering_noise_rad: d.steering_noise_rad.mean,
+            arm_stiffness_relaxed_nm_per_rad: d.arm_stiffness_relaxed_nm_per_rad.mean,
+            arm_stiffness_firm_nm_per_rad: d.arm_stiffness_firm_nm_per_rad.mean,
         }
     }
 
@@ -148,6 +162,9 @@ impl StyleParams {
             max_accel_mps2: draw(d.max_accel_mps2, rng),
             max_brake_mps2: draw(d.max_brake_mps2, rng),
             steering_noise_rad: draw(d.steering_noise_rad, rng),
+            // Drawn last, so the fields before keep the values they had before these existed.
+            arm_stiffness_relaxed_nm_per_rad: draw(d.arm_stiffness_relaxed_nm_per_rad, rng),
+            arm_stiffness_firm_nm_per_rad: draw(d.arm_stiffness_firm_nm_per_rad, rng),
         }
     }
 

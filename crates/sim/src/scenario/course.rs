@@ -25,7 +25,7 @@
 
 use super::path::{Path, PathSegment};
 use super::{DriverSpec, Pose, Scenario, ScenarioError, ScenarioKind, SpeedControl};
-use crate::driver::{SpeedPlanner, StyleParams};
+use crate::driver::{ArmModel, SpeedPlanner, StyleParams};
 use serde::Serialize;
 use steerfeel_core::Style;
 
@@ -166,7 +166,9 @@ pub fn course_for_driver(style: &StyleParams) -> Result<Scenario, ScenarioError>
         initial_pose: Pose::default(),
         path: Some(path),
         cones: Vec::new(),
-        driver: DriverSpec::PathFollower,
+        driver: DriverSpec::PathFollower {
+            arm: ArmModel::default(),
+        },
         analysis_start_s: 0.0,
         analysis_end_s: f64::INFINITY,
     })

@@ -19,6 +19,7 @@
 
 use super::path::Path;
 use super::{check_range, DriverSpec, Pose, Scenario, ScenarioError, ScenarioKind, SpeedControl};
+use crate::driver::ArmModel;
 use serde::Serialize;
 
 /// One traffic cone on the ground.
@@ -182,7 +183,9 @@ pub fn double_lane_change(speed_mps: f64, vehicle_width_m: f64) -> Result<Scenar
         },
         path: Some(path),
         cones: track.cones(),
-        driver: DriverSpec::PathFollower,
+        driver: DriverSpec::PathFollower {
+            arm: ArmModel::default(),
+        },
         analysis_start_s: 0.0,
         analysis_end_s: f64::INFINITY,
     })

@@ -19,8 +19,8 @@ pub use kind::{ScenarioKind, UnknownScenario};
 pub use path::{Path, PathError, PathPoint, PathSegment, Projection};
 
 use crate::driver::{
-    AngleProfile, Driver, DriverContext, HandsOff, PathFollower, PathFollowerConfig, ServoGains,
-    SteeringRobot, StyleParams,
+    AngleProfile, ArmModel, Driver, DriverContext, HandsOff, PathFollower, PathFollowerConfig,
+    ServoGains, SteeringRobot, StyleParams,
 };
 use serde::Serialize;
 use thiserror::Error;
@@ -92,7 +92,10 @@ pub enum DriverSpec {
         release_at_s: Option<f64>,
     },
     /// The path-following torque driver on the scenario's path, with the given style.
-    PathFollower,
+    PathFollower {
+        /// Its arm law (the old angle servo or the torque-aware impedance).
+        arm: ArmModel,
+    },
 }
 
 /// Initial pose of the vehicle (CG) in world coordinates.
@@ -185,16 +188,26 @@ impl Scenario {
                 ServoGains::default(),
                 *release_at_s,
             )),
-            DriverSpec::PathFollower => match &self.path {
+            DriverSpec::PathFollower { arm } => match &self.path {
                 Some(path) => Box::new(PathFollower::new(
                     path.clone(),
                     ctx,
                     style,
-                    PathFollowerConfig::default(),
+                    PathFollowerConfig {
+                        arm: *arm,
+                        ..PathFollowerConfig::default()
+                    },
                     seed,
                 )),
                 None => Box::new(HandsOff),
             },
+        }
+    }
+
+    /// Gives a path-following driver the arm law `arm` (other drivers are left as they are).
+    pub fn set_driver_arm(&mut self, arm: ArmModel) {
+        if let DriverSpec::PathFollower { arm: a } = &mut self.driver {
+            *a = arm;
         }
     }
 

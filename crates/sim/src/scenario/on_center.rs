@@ -14,7 +14,7 @@
 
 use super::path::Path;
 use super::{check_range, DriverSpec, Pose, Scenario, ScenarioError, ScenarioKind, SpeedControl};
-use crate::driver::{AngleProfile, DriverContext, ProfileSegment};
+use crate::driver::{AngleProfile, ArmModel, DriverContext, ProfileSegment};
 use std::f64::consts::PI;
 
 /// Standard speed, 100 km/h.
@@ -136,7 +136,9 @@ pub fn on_center_path(
         initial_pose: Pose::default(),
         path: Some(path),
         cones: Vec::new(),
-        driver: DriverSpec::PathFollower,
+        driver: DriverSpec::PathFollower {
+            arm: ArmModel::default(),
+        },
         analysis_start_s: (lead_in + wavelength) / speed_mps,
         analysis_end_s: (lead_in + weave_len - wavelength) / speed_mps,
     })

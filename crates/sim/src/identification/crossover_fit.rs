@@ -1,0 +1,120 @@
+//! Crossover frequency and effective delay from an open-loop describing function.
+
+use serde::Serialize;
+use thiserror::Error;
+
+/// McRuer crossover-model figures of a measured open loop.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CrossoverFit {
+    /// Where `|L|` falls through 1 (interpolated linearly in log |L| against log w, which is
+    /// exact for the model's `w_c / w`).
+    pub crossover_radps: f64,
+    /// `tau_e` from the phase at crossover, `arg L(w_c) = -pi/2 - w_c tau_e` (phase interpolated
+    /// linearly in w, exact for the model's `-pi/2 - w tau_e`).
+    pub effective_delay_s: f64,
+    /// Phase margin, `pi + arg L(w_c)`.
+    pub phase_margin_rad: f64,
+}
+
+/// Why no crossover could be read.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum CrossoverFitError {
+    /// Fewer than two frequencies, or lengths differ.
+    #[error("crossover fit: need at least two frequencies with one response each")]
+    TooFewPoints,
+    /// A frequency or response is not finite, or the frequencies do not increase.
+    #[error("crossover fit: `{0}` must be finite and increasing")]
+    BadInput(&'static str),
+    /// `|L|` does not fall through 1 between the lowest and highest frequency.
+    #[error("crossover fit: |L| does not cross 1 inside the measured band")]
+    NoCrossing,
+}
+
+/// Reads the crossover of `response` (`(re, im)` of L at each of `frequencies_radps`,
+/// increasing). The phase is unwrapped from the lowest frequency on, starting in (-pi, pi].
+pub fn fit_crossover(
+    frequencies_radps: &[f64],
+    response: &[(f64, f64)],
+) -> Result<CrossoverFit, CrossoverFitError> {
+    if frequencies_radps.len() < 2 || frequencies_radps.len() != response.len() {
+        return Err(CrossoverFitError::TooFewPoints);
+    }
+    if frequencies_radps
+        .iter()
+        .any(|w| !(w.is_finite() && *w > 0.0))
+        || frequencies_radps.windows(2).any(|p| p[1] <= p[0])
+    {
+        return Err(CrossoverFitError::BadInput("frequencies_radps"));
+    }
+    if response
+        .iter()
+        .any(|(re, im)| !(re.is_finite() && im.is_finite()))
+    {
+        return Err(CrossoverFitError::BadInput("response"));
+    }
+    let mut phase: Vec<f64> = Vec::with_capacity(response.len());
+    for &(re, im) in response {
+        let raw = im.atan2(re);
+        let p = match phase.last() {
+            None => raw,
+            Some(&prev) => {
+                let turns = ((prev - raw) / std::f64::consts::TAU).round();
+                raw + turns * std::f64::consts::TAU
+            }
+        };
+        phase.push(p);
+    }
+    let magnitude: Vec<f64> = response.iter().map(|(re, im)| re.hypot(*im)).collect();
+    let k = (0..magnitude.len() - 1)
+        .find(|&k| magnitude[k] >= 1.0 && magnitude[k + 1] < 1.0)
+        .ok_or(CrossoverFitError::NoCrossing)?;
+    let (w0, w1) = (frequencies_radps[k], frequencies_radps[k + 1]);
+    let (m0, m1) = (magnitude[k].ln(), magnitude[k + 1].ln());
+    let s = m0 / (m0 - m1);
+    let wc = (w0.ln() + s * (w1.ln() - w0.ln())).exp();
+    let phase_c = phase[k] + (wc - w0) / (w1 - w0) * (phase[k + 1] - phase[k]);
+    Ok(CrossoverFit {
+        crossover_radps: wc,
+        effective_delay_s: (-std::f64::consts::FRAC_PI_2 - phase_c) / wc,
+        phase_margin_rad: std::f64::consts::PI + phase_c,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// McRuer's model `w_c exp(-j w tau) / (j w)` at `w`.
+    fn model(wc: f64, tau: f64, w: f64) -> (f64, f64) {
+        let (m, p) = (wc / w, -std::f64::consts::FRAC_PI_2 - w * tau);
+        (m * p.cos(), m * p.sin())
+    }
+
+    #[test]
+    fn recovers_the_crossover_model_exactly() {
+        for (wc, tau) in [(3.0, 0.2), (2.2, 0.28), (4.4, 0.12)] {
+            let w: Vec<f64> = [0.6, 1.1, 1.7, 2.7, 4.1, 6.3, 9.6].to_vec();
+            let l: Vec<(f64, f64)> = w.iter().map(|&w| model(wc, tau, w)).collect();
+            let fit = fit_crossover(&w, &l).unwrap();
+            assert!((fit.crossover_radps - wc).abs() < 1e-9, "{fit:?}");
+            assert!((fit.effective_delay_s - tau).abs() < 1e-9, "{fit:?}");
+            let pm = std::f64::consts::FRAC_PI_2 - wc * tau;
+            assert!((fit.phase_margin_rad - pm).abs() < 1e-9, "{fit:?}");
+        }
+    }
+
+    #[test]
+    fn a_loop_that_never_crosses_is_refused() {
+        let w = [1.0, 2.0, 3.0];
+        let l: Vec<(f64, f64)> = w.iter().map(|&w| model(30.0, 0.01, w)).collect();
+        assert_eq!(fit_crossover(&w, &l), Err(CrossoverFitError::NoCrossing));
+        assert_eq!(
+            fit_crossover(&[1.0], &[(1.0, 0.0)]),
+            Err(CrossoverFitError::TooFewPoints)
+        );
+        assert_eq!(
+            fit_crossover(&[2.0, 1.0], &[(1.0, 0.0), (0.5, 0.0)]),
+            Err(CrossoverFitError::BadInput("frequencies_radps"))
+        );
+    }
+}

@@ -1,0 +1,168 @@
+//! One identification run: a straight road at constant speed, the path-following driver with a
+//! sum of sines on its intended angle, the baseline EPS, and the loop's describing function.
+
+use super::crossover_fit::{fit_crossover, CrossoverFit, CrossoverFitError};
+use super::fourier::fourier_coefficient;
+use super::sum_of_sines::SumOfSines;
+use crate::closed_loop::{ClosedLoop, STEP_S};
+use crate::controller::EpsController;
+use crate::driver::{
+    ArmModel, Driver, DriverCommand, DriverObservation, PathFollower, PathFollowerConfig,
+    StyleParams,
+};
+use crate::plant::{Plant, PlantConfig};
+use crate::runner::driver_context;
+use crate::scenario::{Path, PathSegment, SpeedControl};
+use crate::sensors::{SensorConfig, SensorModel};
+use serde::Serialize;
+
+/// What to identify.
+#[derive(Debug, Clone)]
+pub struct LoopIdentificationSpec {
+    /// Vehicle, EPS and road.
+    pub plant: PlantConfig,
+    /// What the ECU measures.
+    pub sensors: SensorConfig,
+    /// The driver's style parameters.
+    pub style: StyleParams,
+    /// The driver's arm law.
+    pub arm: ArmModel,
+    /// Held speed.
+    pub speed_mps: f64,
+    /// Forcing added to the intended steering-wheel angle.
+    pub forcing: SumOfSines,
+    /// Run-in before the measurement (transients die out).
+    pub settle_s: f64,
+    /// Measurement length in base periods of the forcing.
+    pub periods: u32,
+    /// Seed of the driver's and the sensors' noise.
+    pub seed: u64,
+}
+
+impl LoopIdentificationSpec {
+    /// The identification used in `docs/driver.md`: seven sines of 0.25 deg each on harmonics
+    /// 4-61 of a 40 s period (0.63-9.6 rad/s, spaced about 1.5x), 10 s of run-in, two periods
+    /// measured.
+    pub fn standard(plant: PlantConfig, style: StyleParams, arm: ArmModel, speed_mps: f64) -> Self {
+        LoopIdentificationSpec {
+            plant,
+            sensors: SensorConfig::default(),
+            style,
+            arm,
+            speed_mps,
+            forcing: SumOfSines::new(40.0, &[4, 7, 11, 17, 26, 40, 61], 0.25f64.to_radians()),
+            settle_s: 10.0,
+            periods: 2,
+            seed: 1,
+        }
+    }
+}
+
+/// The measured loop.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoopIdentification {
+    /// Forcing frequencies.
+    pub frequencies_radps: Vec<f64>,
+    /// `L(jw) = -I / U` at each, as `(re, im)`.
+    pub response: Vec<(f64, f64)>,
+    /// The crossover-model figures.
+    pub fit: CrossoverFit,
+    /// Largest lateral offset from the road during the measurement (the run stayed linear).
+    pub max_lateral_offset_m: f64,
+}
+
+/// Why an identification failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LoopIdentificationError {
+    /// The sensor configuration is invalid.
+    #[error("sensors: {0}")]
+    Sensors(#[from] crate::sensors::SensorConfigError),
+    /// The road could not be built.
+    #[error("path: {0}")]
+    Path(#[from] crate::scenario::PathError),
+    /// No crossover in the measured band.
+    #[error(transparent)]
+    Fit(#[from] CrossoverFitError),
+}
+
+/// The driver, with what enters its neuromuscular system logged at every step.
+struct Logged {
+    driver: PathFollower,
+    /// Recording starts at this time and stops after `samples` steps.
+    from_s: f64,
+    samples: usize,
+    intended_rad: Vec<f64>,
+    entering_rad: Vec<f64>,
+    max_offset_m: f64,
+}
+
+impl Driver for Logged {
+    fn step(&mut self, obs: &DriverObservation, dt_s: f64) -> DriverCommand {
+        let cmd = self.driver.step(obs, dt_s);
+        if obs.time_s >= self.from_s - 0.5 * STEP_S && self.intended_rad.len() < self.samples {
+            let t = self.driver.terms();
+            self.intended_rad.push(t.intended_angle_rad);
+            self.entering_rad
+                .push(t.intended_angle_rad + t.noise_rad + t.forcing_rad);
+            self.max_offset_m = self.max_offset_m.max(t.lateral_offset_m.abs());
+        }
+        cmd
+    }
+}
+
+/// Runs `spec` with `controller` and fits the crossover model.
+pub fn identify_driver_loop(
+    spec: &LoopIdentificationSpec,
+    controller: &mut dyn EpsController,
+) -> Result<LoopIdentification, LoopIdentificationError> {
+    let measure_s = spec.forcing.base_period_s * f64::from(spec.periods);
+    let total_s = spec.settle_s + measure_s;
+    let length_m = spec.speed_mps * (total_s + 5.0) + 200.0;
+    let path = Path::from_segments(0.0, 0.0, 0.0, &[PathSegment::Line { length_m }], 1.0)?;
+    let ctx = driver_context(&spec.plant.vehicle);
+    let config = PathFollowerConfig {
+        arm: spec.arm,
+        ..PathFollowerConfig::default()
+    };
+    let driver = PathFollower::new(path, &ctx, &spec.style, config, spec.seed)
+        .with_intent_forcing(spec.forcing.clone());
+    let settle_steps = (spec.settle_s / STEP_S).round() as usize;
+    let measure_steps = (measure_s / STEP_S).round() as usize;
+    let mut logged = Logged {
+        driver,
+        from_s: settle_steps as f64 * STEP_S,
+        samples: measure_steps,
+        intended_rad: Vec::with_capacity(measure_steps),
+        entering_rad: Vec::with_capacity(measure_steps),
+        max_offset_m: 0.0,
+    };
+    let sensors = SensorModel::new(spec.sensors, spec.seed)?;
+    let plant = Plant::new(spec.plant.clone(), spec.speed_mps, 0.0);
+    let speed_control = SpeedControl::Cruise {
+        speed_mps: spec.speed_mps,
+    };
+    {
+        let mut lp = ClosedLoop::with_sensors(plant, controller, &mut logged, sensors);
+        for _ in 0..settle_steps + measure_steps {
+            lp.step(speed_control);
+        }
+    }
+    let frequencies_radps = spec.forcing.frequencies_radps();
+    let response: Vec<(f64, f64)> = frequencies_radps
+        .iter()
+        .map(|&w| {
+            let (ir, ii) = fourier_coefficient(&logged.intended_rad, STEP_S, w);
+            let (ur, ui) = fourier_coefficient(&logged.entering_rad, STEP_S, w);
+            // -I / U
+            let d = ur * ur + ui * ui;
+            (-(ir * ur + ii * ui) / d, -(ii * ur - ir * ui) / d)
+        })
+        .collect();
+    let fit = fit_crossover(&frequencies_radps, &response)?;
+    Ok(LoopIdentification {
+        frequencies_radps,
+        response,
+        fit,
+        max_lateral_offset_m: logged.max_offset_m,
+    })
+}
