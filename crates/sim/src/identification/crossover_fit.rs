@@ -31,7 +31,10 @@ pub enum CrossoverFitError {
 }
 
 /// Reads the crossover of `response` (`(re, im)` of L at each of `frequencies_radps`,
-/// increasing). The phase is unwrapped from the lowest frequency on, starting in (-pi, pi].
+/// increasing). The phase is unwrapped along the frequencies, then placed so that its value at
+/// crossover lies in (-3 pi/2, pi/2]: a driver-vehicle loop is often conditionally stable, with
+/// its low-frequency phase below -pi (lateral position is a double integral of steering), so
+/// the lowest frequency cannot anchor it.
 pub fn fit_crossover(
     frequencies_radps: &[f64],
     response: &[(f64, f64)],
@@ -73,6 +76,8 @@ pub fn fit_crossover(
     let s = m0 / (m0 - m1);
     let wc = (w0.ln() + s * (w1.ln() - w0.ln())).exp();
     let phase_c = phase[k] + (wc - w0) / (w1 - w0) * (phase[k + 1] - phase[k]);
+    let tau = std::f64::consts::TAU;
+    let phase_c = phase_c - tau * ((phase_c - std::f64::consts::FRAC_PI_2) / tau).ceil();
     Ok(CrossoverFit {
         crossover_radps: wc,
         effective_delay_s: (-std::f64::consts::FRAC_PI_2 - phase_c) / wc,
@@ -101,6 +106,30 @@ mod tests {
             let pm = std::f64::consts::FRAC_PI_2 - wc * tau;
             assert!((fit.phase_margin_rad - pm).abs() < 1e-9, "{fit:?}");
         }
+    }
+
+    #[test]
+    fn a_conditionally_stable_loop_is_read_at_its_crossover() {
+        // The model with an extra -90 deg (times -4j) at the two lowest frequencies only, as a
+        // double-integrator position loop has: their phase is below -180 deg, which atan2
+        // reports as positive.
+        let (wc, tau) = (3.0, 0.2);
+        let w = [0.5, 0.8, 1.7, 2.7, 4.1, 6.3];
+        let l: Vec<(f64, f64)> = w
+            .iter()
+            .enumerate()
+            .map(|(i, &w)| {
+                let (re, im) = model(wc, tau, w);
+                if i < 2 {
+                    (4.0 * im, -4.0 * re)
+                } else {
+                    (re, im)
+                }
+            })
+            .collect();
+        let fit = fit_crossover(&w, &l).unwrap();
+        assert!((fit.crossover_radps - wc).abs() < 1e-9, "{fit:?}");
+        assert!((fit.effective_delay_s - tau).abs() < 1e-9, "{fit:?}");
     }
 
     #[test]
