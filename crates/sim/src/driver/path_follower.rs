@@ -27,7 +27,10 @@
 //! (path tangent minus direction of travel) and the yaw-rate error (felt yaw rate minus
 //! `v kappa`), both perceived through vision and the vestibular sense.
 //!
-//! Arm. The intended angle passes a neuromuscular lag (0.1 s in all: a 10 ms stage that
+//! Arm. Two laws, chosen by `PathFollowerConfig::arm` ([`ArmModel`]; `docs/driver.md`): the
+//! servo arm described next (the default), and the torque-aware impedance arm of
+//! [`super::arm`], a grip-dependent spring and damper about the commanded angle with no
+//! feedforward. Servo arm: the intended angle passes a neuromuscular lag (0.1 s in all: a 10 ms stage that
 //! smooths the 100 Hz renewal of the intended angle, then a first-order 90 ms stage) and
 //! becomes torque through arm stiffness and damping on the wheel,
 //! `T_hand = K_arm (phi_cmd - theta_sw) + C_arm (dphi_cmd/dt - omega_sw) + g_ff T_felt`,
