@@ -133,6 +133,7 @@ fn sample_of(plant: &Plant, time_s: f64, hand_torque_nm: f64, signals: &FeelSign
         x_m: s.body.x_m,
         y_m: s.body.y_m,
         yaw_rad: s.body.yaw_rad,
+        longitudinal_accel_mps2: o.longitudinal_accel_mps2,
         target_intensity_mps2: signals.target_intensity_mps2,
         intensity_mps2: signals.intensity_mps2,
         intended_torque_nm: signals.intended_torque_nm,

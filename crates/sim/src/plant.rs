@@ -8,6 +8,7 @@
 
 use crate::eps::EpsParams;
 use crate::vehicle::body::{body_rates, longitudinal_accel_rate, BodyRates};
+use crate::vehicle::combined_slip::CombinedSlip;
 use crate::vehicle::tire::{pneumatic_trail_m, sliding_slip_angle_rad};
 use crate::vehicle::{BodyState, RoadSurface, VehicleParams};
 use steerfeel_core::SingleTrack;
@@ -67,6 +68,13 @@ pub struct PlantOutput {
     pub torsion_bar_torque_nm: f64,
     /// Lateral acceleration at the CG.
     pub lateral_accel_mps2: f64,
+    /// Longitudinal acceleration of the CG in the body frame (from the forces on the body).
+    pub longitudinal_accel_mps2: f64,
+    /// Front axle lateral force (wheel frame).
+    pub front_lateral_force_n: f64,
+    /// The tires' aligning torque about both kingpins: the front lateral force times pneumatic
+    /// plus mechanical trail (part of `kingpin_torque_nm`).
+    pub aligning_torque_nm: f64,
     /// Front road-wheel angle.
     pub road_wheel_angle_rad: f64,
     /// Total road torque about both kingpins (aligning + jacking + twist + end stop).
@@ -97,6 +105,8 @@ pub struct Plant {
     motor_decay: (f64, f64),
     /// Front axle sliding slip angle on this road (fixed by the configuration).
     front_sliding_slip_angle_rad: f64,
+    /// The combined-slip model's constants, if the vehicle selects it.
+    combined: Option<CombinedSlip>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -105,6 +115,7 @@ struct Rates {
     body: BodyRates,
     torsion_bar_torque_nm: f64,
     kingpin_torque_nm: f64,
+    aligning_torque_nm: f64,
 }
 
 impl Plant {
@@ -120,6 +131,7 @@ impl Plant {
             config.road.mu,
             config.vehicle.front_axle_load_n(),
         );
+        let combined = CombinedSlip::for_vehicle(&config.vehicle);
         let mut plant = Plant {
             config,
             state,
@@ -127,6 +139,7 @@ impl Plant {
             cached: None,
             motor_decay: (f64::NAN, 0.0),
             front_sliding_slip_angle_rad,
+            combined,
         };
         plant.output = plant.evaluate_output(&PlantInput::default());
         plant
@@ -207,6 +220,9 @@ impl Plant {
         PlantOutput {
             torsion_bar_torque_nm: r.torsion_bar_torque_nm,
             lateral_accel_mps2: r.body.lateral_accel_mps2,
+            longitudinal_accel_mps2: r.body.longitudinal_accel_mps2,
+            front_lateral_force_n: r.body.front_lateral_force_n,
+            aligning_torque_nm: r.aligning_torque_nm,
             road_wheel_angle_rad: self.road_wheel_angle_rad(&self.state),
             kingpin_torque_nm: r.kingpin_torque_nm,
             dynamic_weight: r.body.dynamic_weight,
@@ -243,21 +259,37 @@ impl Plant {
         let delta = st.column_angle_rad / ratio;
         let delta_rate = st.column_rate_radps / ratio;
 
-        let body = body_rates(v, road, &s.body, delta, input.longitudinal_accel_cmd_mps2);
+        let body = body_rates(
+            v,
+            road,
+            &s.body,
+            delta,
+            input.longitudinal_accel_cmd_mps2,
+            self.combined.as_ref(),
+        );
 
         let torsion_bar_torque_nm = e.torsion_bar_stiffness_nm_per_rad
             * (st.steering_wheel_angle_rad - st.column_angle_rad)
             + e.torsion_bar_damping_nm_s_per_rad
                 * (st.steering_wheel_rate_radps - st.column_rate_radps);
 
-        // Road torque about the kingpins, positive pushing the wheels left.
-        let trail_m = pneumatic_trail_m(
-            body.front_slip_angle_rad,
-            self.front_sliding_slip_angle_rad,
-            e.pneumatic_trail_m,
-        ) + e.mechanical_trail_m;
-        let aligning = -body.front_lateral_force_n * trail_m;
-        let fz_f = v.front_axle_load_n();
+        // Road torque about the kingpins, positive pushing the wheels left. With combined slip
+        // each front wheel's trail falls with its own sliding (the body weighs the force by it).
+        let aligning = match body.front_trail_weighted_force_n {
+            None => {
+                let trail_m = pneumatic_trail_m(
+                    body.front_slip_angle_rad,
+                    self.front_sliding_slip_angle_rad,
+                    e.pneumatic_trail_m,
+                ) + e.mechanical_trail_m;
+                -body.front_lateral_force_n * trail_m
+            }
+            Some(weighted_n) => {
+                -(weighted_n * e.pneumatic_trail_m
+                    + body.front_lateral_force_n * e.mechanical_trail_m)
+            }
+        };
+        let fz_f = body.front_axle_load_n;
         let jacking = -fz_f * e.jacking_lever_m * body.sin_road_wheel_angle;
         // Contact-patch twist, a Dahl model in road-wheel angle relaxing with rolling distance.
         let twist_stiffness = 2.0 * e.tire_twist_stiffness_nm_per_rad;
@@ -292,6 +324,7 @@ impl Plant {
             body,
             torsion_bar_torque_nm,
             kingpin_torque_nm,
+            aligning_torque_nm: aligning,
         }
     }
 
@@ -310,8 +343,12 @@ impl Plant {
             r.kingpin_torque_nm,
             self.config.vehicle.steering_ratio,
         );
-        r.body.d.ax_mps2 =
-            longitudinal_accel_rate(self.config.road, &s.body, input.longitudinal_accel_cmd_mps2);
+        r.body.d.ax_mps2 = longitudinal_accel_rate(
+            self.config.road,
+            &s.body,
+            input.longitudinal_accel_cmd_mps2,
+            self.combined.is_some(),
+        );
         r
     }
 }
@@ -371,4 +408,6 @@ fn axpy_all(s: &mut PlantState, k: &Rates, h: f64) {
     b.ax_mps2 += h * e.ax_mps2;
     b.front_slip_angle_rad += h * e.front_slip_angle_rad;
     b.rear_slip_angle_rad += h * e.rear_slip_angle_rad;
+    b.load_transfer_ax_mps2 += h * e.load_transfer_ax_mps2;
+    b.load_transfer_ay_mps2 += h * e.load_transfer_ay_mps2;
 }

@@ -29,6 +29,9 @@ pub struct Sample {
     pub y_m: f64,
     /// Heading.
     pub yaw_rad: f64,
+    /// Longitudinal acceleration of the CG in the body frame, from the forces on the body
+    /// (positive forward; braking is negative).
+    pub longitudinal_accel_mps2: f64,
     /// Personalized controller: target steering motion intensity (NaN for other controllers).
     pub target_intensity_mps2: f64,
     /// Personalized controller: actual steering motion intensity (NaN for other controllers).
@@ -78,7 +81,7 @@ pub enum CsvColumns {
     WithFeelSignals,
 }
 
-const PLANT_COLUMNS: [&str; 13] = [
+const PLANT_COLUMNS: [&str; 14] = [
     "time_s",
     "speed_mps",
     "steering_wheel_angle_rad",
@@ -92,6 +95,7 @@ const PLANT_COLUMNS: [&str; 13] = [
     "x_m",
     "y_m",
     "yaw_rad",
+    "longitudinal_accel_mps2",
 ];
 const FEEL_COLUMNS: [&str; 4] = [
     "target_intensity_mps2",
@@ -101,7 +105,7 @@ const FEEL_COLUMNS: [&str; 4] = [
 ];
 
 impl Sample {
-    fn plant_values(&self) -> [f64; 13] {
+    fn plant_values(&self) -> [f64; 14] {
         [
             self.time_s,
             self.speed_mps,
@@ -116,6 +120,7 @@ impl Sample {
             self.x_m,
             self.y_m,
             self.yaw_rad,
+            self.longitudinal_accel_mps2,
         ]
     }
 

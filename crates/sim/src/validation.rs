@@ -155,11 +155,12 @@ fn simulate(vehicle: &VehicleParams, log: &ReplayLog, angle_offset_rad: f64) -> 
             let fm = (k as f64 + 0.5) / steps as f64;
             let f1 = (k as f64 + 1.0) / steps as f64;
             let v = |f: f64| log.speed_mps[i] + f * (log.speed_mps[i + 1] - log.speed_mps[i]);
-            // Speed is imposed: only the lateral, yaw and tire-lag states are integrated.
+            // Speed is imposed: only the lateral, yaw and tire-lag states are integrated, with
+            // static tire forces (the replay has no load-transfer states).
             let rate = |st: &BodyState, f: f64| {
                 let mut st = *st;
                 st.vx_mps = v(f);
-                body_rates(vehicle, road, &st, delta_at(i, f), 0.0).d
+                body_rates(vehicle, road, &st, delta_at(i, f), 0.0, None).d
             };
             let k1 = rate(&s, f0);
             let k2 = rate(&lat_add(&s, &k1, h / 2.0), fm);

@@ -10,7 +10,12 @@
 //! length sigma: sigma d(alpha)/dt + u alpha = u alpha_ss, with u floored at
 //! [`SLIP_SPEED_FLOOR_MPS`]; the lagged angle drives the Fiala force. A zero relaxation length
 //! (every preset's default) is the instantaneous tire, computed exactly as before the lag.
+//!
+//! The tire forces come from static axle loads in pure lateral slip (the default), or, with
+//! [`CombinedSlip`], from load transfer and combined slip: the longitudinal force then goes
+//! through the tires too (`docs/plant.md`).
 
+use super::combined_slip::{CombinedSlip, LoadInputs, LOAD_TRANSFER_LAG_S};
 use super::params::{VehicleParams, GRAVITY_MPS2};
 use super::tire::fiala_force_from_tan_n;
 use steerfeel_core::SingleTrack;
@@ -72,13 +77,20 @@ pub struct BodyState {
     pub vy_mps: f64,
     /// Yaw rate.
     pub yaw_rate_radps: f64,
-    /// Achieved longitudinal acceleration (a lagged, friction-limited command).
+    /// Static tire forces: the achieved longitudinal acceleration (a lagged, friction-limited
+    /// command). Combined slip: the lagged acceleration demand, which the tires then deliver
+    /// within their grip.
     pub ax_mps2: f64,
     /// Front axle slip angle as the tires see it, lagging the kinematic one over the relaxation
     /// length (unused, held, when the relaxation length is zero).
     pub front_slip_angle_rad: f64,
     /// Rear axle slip angle, as the front.
     pub rear_slip_angle_rad: f64,
+    /// Combined slip: the body's longitudinal acceleration as the load transfer sees it, lagging
+    /// the true one by [`LOAD_TRANSFER_LAG_S`] (held at 0 with static tire forces).
+    pub load_transfer_ax_mps2: f64,
+    /// Combined slip: the lateral acceleration as the load transfer sees it, as the longitudinal.
+    pub load_transfer_ay_mps2: f64,
 }
 
 /// Time derivative of [`BodyState`] plus the forces behind it.
@@ -88,6 +100,16 @@ pub struct BodyRates {
     pub d: BodyState,
     /// Lateral acceleration at the CG (what an accelerometer reads), dvy/dt + vx r.
     pub lateral_accel_mps2: f64,
+    /// Longitudinal acceleration of the CG in the body frame, dvx/dt - r vy (the body's true
+    /// acceleration from the forces on it; before the standstill clamp).
+    pub longitudinal_accel_mps2: f64,
+    /// Front axle load (static, or with load transfer).
+    pub front_axle_load_n: f64,
+    /// Combined slip: the front lateral force weighted by each wheel's remaining pneumatic-trail
+    /// fraction, blended with its kinematic estimate (full trail) like the force; the aligning
+    /// moment is this times the zero-slip trail. `None` with static tire forces (the trail then
+    /// follows the slip angle, [`crate::vehicle::tire::pneumatic_trail_m`]).
+    pub front_trail_weighted_force_n: Option<f64>,
     /// Front axle lateral force in the wheel frame, blended with its kinematic estimate.
     pub front_lateral_force_n: f64,
     /// Front slip angle the force comes from (the lagged one when the tires relax).
@@ -150,20 +172,31 @@ pub fn dynamic_weight(speed_mps: f64) -> f64 {
 }
 
 /// d/dt of the achieved longitudinal acceleration: it lags the command, within the friction
-/// limit. The only part of [`body_rates`] that depends on the acceleration command.
-pub fn longitudinal_accel_rate(road: RoadSurface, s: &BodyState, ax_cmd_mps2: f64) -> f64 {
+/// limit. The only part of [`body_rates`] that depends on the acceleration command. With combined
+/// slip (`combined`) the state is the demand, which the tires limit, so it is not clamped.
+pub fn longitudinal_accel_rate(
+    road: RoadSurface,
+    s: &BodyState,
+    ax_cmd_mps2: f64,
+    combined: bool,
+) -> f64 {
+    if combined {
+        return (ax_cmd_mps2 - s.ax_mps2) / LONGITUDINAL_LAG_S;
+    }
     let ax_limit = 0.9 * road.mu * GRAVITY_MPS2;
     let ax_target = ax_cmd_mps2.clamp(-ax_limit, ax_limit);
     (ax_target - s.ax_mps2) / LONGITUDINAL_LAG_S
 }
 
-/// Body derivatives for a front road-wheel angle and a longitudinal acceleration command.
+/// Body derivatives for a front road-wheel angle and a longitudinal acceleration command, with
+/// static tire forces (`combined` `None`) or load transfer and combined slip.
 pub fn body_rates(
     p: &VehicleParams,
     road: RoadSurface,
     s: &BodyState,
     road_wheel_angle_rad: f64,
     ax_cmd_mps2: f64,
+    combined: Option<&CombinedSlip>,
 ) -> BodyRates {
     let m = p.mass_kg;
     let (lf, lr) = (p.cg_to_front_axle_m, p.cg_to_rear_axle_m);
@@ -198,16 +231,49 @@ pub fn body_rates(
         vx_slip,
     );
     let alpha_f = front.angle_rad.unwrap_or_else(|| delta - y_f.atan());
-    let cf = p.front_cornering_stiffness_n_per_rad;
-    let fyf = fiala_force_from_tan_n(front.tan, cf, road.mu, fz_f);
-    let fyr = fiala_force_from_tan_n(
-        rear.tan,
-        p.rear_cornering_stiffness_n_per_rad,
-        road.mu,
-        fz_r,
-    );
-    let dvy_dyn = (fyf * cos_d + fyr) / m - vx * s.yaw_rate_radps;
-    let dr_dyn = (lf * fyf * cos_d - lr * fyr) / p.yaw_inertia_kg_m2;
+    // Tire forces: static loads in pure lateral slip, or load transfer and combined slip, where
+    // the brake and drive forces (fxf, fxr, in the wheel frames) go through the tires as well.
+    let (fxf, fyf, fxr, fyr, front_load_n, trail_weighted) = match combined {
+        None => {
+            let cf = p.front_cornering_stiffness_n_per_rad;
+            let fyf = fiala_force_from_tan_n(front.tan, cf, road.mu, fz_f);
+            let fyr = fiala_force_from_tan_n(
+                rear.tan,
+                p.rear_cornering_stiffness_n_per_rad,
+                road.mu,
+                fz_r,
+            );
+            (0.0, fyf, 0.0, fyr, fz_f, None)
+        }
+        Some(c) => {
+            let inputs = LoadInputs {
+                longitudinal_accel_mps2: s.load_transfer_ax_mps2,
+                lateral_accel_mps2: s.load_transfer_ay_mps2,
+                demand_mps2: s.ax_mps2,
+            };
+            let (f, r) = c.axle_forces(road.mu, front.tan, rear.tan, &inputs);
+            (
+                f.longitudinal_n,
+                f.lateral_n,
+                r.longitudinal_n,
+                r.lateral_n,
+                f.load_n,
+                Some(f.trail_weighted_lateral_n),
+            )
+        }
+    };
+    let (dvy_dyn, dr_dyn) = if combined.is_some() {
+        let front_y = fyf * cos_d + fxf * sin_d;
+        (
+            (front_y + fyr) / m - vx * s.yaw_rate_radps,
+            (lf * front_y - lr * fyr) / p.yaw_inertia_kg_m2,
+        )
+    } else {
+        (
+            (fyf * cos_d + fyr) / m - vx * s.yaw_rate_radps,
+            (lf * fyf * cos_d - lr * fyr) / p.yaw_inertia_kg_m2,
+        )
+    };
 
     // Kinematic bicycle: no slip, yaw rate v tan(delta) / L, CG side-slip from the rear axle.
     let r_kin = vx * tan_d / l;
@@ -220,12 +286,31 @@ pub fn body_rates(
     let dvy = w * dvy_dyn + (1.0 - w) * dvy_kin;
     let dr = w * dr_dyn + (1.0 - w) * dr_kin;
 
-    // Longitudinal: the achieved acceleration lags the command, within the friction limit.
-    let dax = longitudinal_accel_rate(road, s, ax_cmd_mps2);
-    let mut dvx = s.ax_mps2 + s.yaw_rate_radps * s.vy_mps - w * fyf * sin_d / m;
+    // Longitudinal: the achieved acceleration lags the command, within the friction limit; with
+    // combined slip the lagged demand goes through the tires, which deliver what their grip allows.
+    let dax = longitudinal_accel_rate(road, s, ax_cmd_mps2, combined.is_some());
+    let ax_body = if combined.is_some() {
+        (fxf * cos_d + fxr - w * fyf * sin_d) / m
+    } else {
+        s.ax_mps2 - w * fyf * sin_d / m
+    };
+    let mut dvx = if combined.is_some() {
+        ax_body + s.yaw_rate_radps * s.vy_mps
+    } else {
+        s.ax_mps2 + s.yaw_rate_radps * s.vy_mps - w * fyf * sin_d / m
+    };
     if vx <= 0.0 && dvx < 0.0 {
         dvx = 0.0;
     }
+    let ay_body = dvy + vx * s.yaw_rate_radps;
+    let (d_lt_ax, d_lt_ay) = if combined.is_some() {
+        (
+            (ax_body - s.load_transfer_ax_mps2) / LOAD_TRANSFER_LAG_S,
+            (ay_body - s.load_transfer_ay_mps2) / LOAD_TRANSFER_LAG_S,
+        )
+    } else {
+        (0.0, 0.0)
+    };
     let (sin_psi, cos_psi) = s.yaw_rad.sin_cos();
     BodyRates {
         d: BodyState {
@@ -238,8 +323,13 @@ pub fn body_rates(
             ax_mps2: dax,
             front_slip_angle_rad: front.rate_radps,
             rear_slip_angle_rad: rear.rate_radps,
+            load_transfer_ax_mps2: d_lt_ax,
+            load_transfer_ay_mps2: d_lt_ay,
         },
-        lateral_accel_mps2: dvy + vx * s.yaw_rate_radps,
+        lateral_accel_mps2: ay_body,
+        longitudinal_accel_mps2: ax_body,
+        front_axle_load_n: front_load_n,
+        front_trail_weighted_force_n: trail_weighted.map(|t| w * t + (1.0 - w) * fyf_kin),
         front_lateral_force_n: w * fyf + (1.0 - w) * fyf_kin,
         front_slip_angle_rad: alpha_f,
         dynamic_weight: w,

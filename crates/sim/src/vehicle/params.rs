@@ -1,6 +1,7 @@
 //! Vehicle parameters, presets and TOML loading. The derived linear handling figures come from
 //! `steerfeel-core`'s [`SingleTrack`](steerfeel_core::SingleTrack), which this implements.
 
+use super::tire_force_model::TireForceModel;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -40,6 +41,78 @@ pub struct VehicleParams {
     /// Rear tires' lateral relaxation length, as the front.
     #[serde(default = "default_relaxation_length_m")]
     pub rear_relaxation_length_m: f64,
+    /// Height of the centre of gravity above the ground, for load transfer. May be left out of a
+    /// TOML file (then [`TYPICAL_CG_HEIGHT_M`], assumed).
+    #[serde(default = "typical_cg_height_m")]
+    pub cg_height_m: f64,
+    /// Track width (the same front and rear), for lateral load transfer. May be left out (then
+    /// [`TYPICAL_TRACK_WIDTH_M`], assumed).
+    #[serde(default = "typical_track_width_m")]
+    pub track_width_m: f64,
+    /// Front axle's share of the total roll stiffness, 0..1: the share of the lateral load
+    /// transfer the front axle carries. May be left out (then [`TYPICAL_FRONT_ROLL_STIFFNESS_SHARE`]).
+    #[serde(default = "typical_front_roll_stiffness_share")]
+    pub front_roll_stiffness_share: f64,
+    /// Tire load sensitivity kappa: a wheel's friction coefficient is mu (1 - kappa dFz / Fz0), dFz
+    /// its load above its static load Fz0. May be left out (then [`TYPICAL_TIRE_LOAD_SENSITIVITY`]).
+    #[serde(default = "typical_tire_load_sensitivity")]
+    pub tire_load_sensitivity: f64,
+    /// Sliding over peak friction of the tires, 0.5..1 (1: the one-coefficient brush tire). May be
+    /// left out (then [`TYPICAL_SLIDING_FRICTION_RATIO`]).
+    #[serde(default = "typical_sliding_friction_ratio")]
+    pub sliding_friction_ratio: f64,
+    /// Front axle's share of the brake force, 0..1. May be left out (then
+    /// [`TYPICAL_FRONT_BRAKE_SHARE`]).
+    #[serde(default = "typical_front_brake_share")]
+    pub front_brake_share: f64,
+    /// Front axle's share of the drive force, 0..1 (1 front-wheel drive, 0 rear-wheel drive). May
+    /// be left out (then [`TYPICAL_FRONT_DRIVE_SHARE`]).
+    #[serde(default = "typical_front_drive_share")]
+    pub front_drive_share: f64,
+    /// How the tires make their forces: static axle loads and pure lateral slip (the default, the
+    /// model before load transfer), or load transfer with combined slip. May be left out.
+    #[serde(default)]
+    pub tire_force_model: TireForceModel,
+}
+
+/// CG height of a mid-size car, when its source gives none: assumed, a typical figure for a
+/// passenger car (about a third of its roof height), not measured.
+pub const TYPICAL_CG_HEIGHT_M: f64 = 0.55;
+/// Track width of a mid-size car, when its source gives none: assumed, typical, not measured.
+pub const TYPICAL_TRACK_WIDTH_M: f64 = 1.58;
+/// Front share of the roll stiffness: assumed, a typical front-biased set-up of a front-heavy,
+/// understeering car (front anti-roll bar), not measured.
+pub const TYPICAL_FRONT_ROLL_STIFFNESS_SHARE: f64 = 0.6;
+/// Tire load sensitivity kappa: assumed (mu falls 10 % per 100 % of extra load; real tires lose
+/// friction with load, the figure is not measured for these tires).
+pub const TYPICAL_TIRE_LOAD_SENSITIVITY: f64 = 0.1;
+/// Sliding over peak friction: assumed, a typical locked-wheel over peak ratio on asphalt.
+pub const TYPICAL_SLIDING_FRICTION_RATIO: f64 = 0.8;
+/// Front share of the brake force: assumed, a typical fixed brake balance of a front-heavy car.
+pub const TYPICAL_FRONT_BRAKE_SHARE: f64 = 0.7;
+/// Front share of the drive force: front-wheel drive, assumed (transverse engine).
+pub const TYPICAL_FRONT_DRIVE_SHARE: f64 = 1.0;
+
+fn typical_cg_height_m() -> f64 {
+    TYPICAL_CG_HEIGHT_M
+}
+fn typical_track_width_m() -> f64 {
+    TYPICAL_TRACK_WIDTH_M
+}
+fn typical_front_roll_stiffness_share() -> f64 {
+    TYPICAL_FRONT_ROLL_STIFFNESS_SHARE
+}
+fn typical_tire_load_sensitivity() -> f64 {
+    TYPICAL_TIRE_LOAD_SENSITIVITY
+}
+fn typical_sliding_friction_ratio() -> f64 {
+    TYPICAL_SLIDING_FRICTION_RATIO
+}
+fn typical_front_brake_share() -> f64 {
+    TYPICAL_FRONT_BRAKE_SHARE
+}
+fn typical_front_drive_share() -> f64 {
+    TYPICAL_FRONT_DRIVE_SHARE
 }
 
 /// Lateral relaxation length of every preset's tires, front and rear, and of a vehicle file that
@@ -103,8 +176,17 @@ pub enum VehicleError {
     Unknown(String),
 }
 
+/// CG height of the `rav4-2017` preset: assumed (a compact SUV), not from its source.
+pub const RAV4_CG_HEIGHT_M: f64 = 0.65;
+
 /// Longest relaxation length accepted, about three times the passenger-car range.
 const MAX_RELAXATION_LENGTH_M: f64 = 2.0;
+
+/// Largest tire load sensitivity accepted: with it a wheel carrying the whole car's weight still
+/// keeps a positive friction coefficient (`docs/plant.md`, "Load transfer and combined slip").
+pub const MAX_TIRE_LOAD_SENSITIVITY: f64 = 0.3;
+/// Smallest sliding over peak friction ratio accepted (a locked tire keeping half its peak grip).
+pub const MIN_SLIDING_FRICTION_RATIO: f64 = 0.5;
 
 /// Names of the built-in presets.
 pub const PRESET_NAMES: [&str; 3] = ["paper", "paper-as-printed", "rav4-2017"];
@@ -133,6 +215,15 @@ impl VehicleParams {
             max_road_wheel_angle_rad: 35.0_f64.to_radians(),
             front_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
             rear_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
+            // Not in Table 3: typical mid-size car values, assumed (docs/plant.md).
+            cg_height_m: TYPICAL_CG_HEIGHT_M,
+            track_width_m: TYPICAL_TRACK_WIDTH_M,
+            front_roll_stiffness_share: TYPICAL_FRONT_ROLL_STIFFNESS_SHARE,
+            tire_load_sensitivity: TYPICAL_TIRE_LOAD_SENSITIVITY,
+            sliding_friction_ratio: TYPICAL_SLIDING_FRICTION_RATIO,
+            front_brake_share: TYPICAL_FRONT_BRAKE_SHARE,
+            front_drive_share: TYPICAL_FRONT_DRIVE_SHARE,
+            tire_force_model: TireForceModel::Static,
         }
     }
 
@@ -181,6 +272,16 @@ impl VehicleParams {
             max_road_wheel_angle_rad: 33.0_f64.to_radians(),
             front_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
             rear_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
+            // openpilot gives none of these: a compact SUV sits higher than the paper's car (CG
+            // height assumed 0.65 m); the rest are the typical values, assumed.
+            cg_height_m: RAV4_CG_HEIGHT_M,
+            track_width_m: TYPICAL_TRACK_WIDTH_M,
+            front_roll_stiffness_share: TYPICAL_FRONT_ROLL_STIFFNESS_SHARE,
+            tire_load_sensitivity: TYPICAL_TIRE_LOAD_SENSITIVITY,
+            sliding_friction_ratio: TYPICAL_SLIDING_FRICTION_RATIO,
+            front_brake_share: TYPICAL_FRONT_BRAKE_SHARE,
+            front_drive_share: TYPICAL_FRONT_DRIVE_SHARE,
+            tire_force_model: TireForceModel::Static,
         }
     }
 
@@ -272,6 +373,35 @@ impl VehicleParams {
                 0.0,
                 MAX_RELAXATION_LENGTH_M,
             ),
+            // Positive and below half the track: a higher CG would tip the car over before the
+            // tires slide at mu 1 (static stability factor t / 2h >= 1).
+            (
+                "cg_height_m",
+                self.cg_height_m,
+                0.05,
+                0.5 * self.track_width_m,
+            ),
+            ("track_width_m", self.track_width_m, 0.5, 3.0),
+            (
+                "front_roll_stiffness_share",
+                self.front_roll_stiffness_share,
+                0.0,
+                1.0,
+            ),
+            (
+                "tire_load_sensitivity",
+                self.tire_load_sensitivity,
+                0.0,
+                MAX_TIRE_LOAD_SENSITIVITY,
+            ),
+            (
+                "sliding_friction_ratio",
+                self.sliding_friction_ratio,
+                MIN_SLIDING_FRICTION_RATIO,
+                1.0,
+            ),
+            ("front_brake_share", self.front_brake_share, 0.0, 1.0),
+            ("front_drive_share", self.front_drive_share, 0.0, 1.0),
         ];
         for (field, value, min, max) in ranges {
             if !(min..=max).contains(&value) {
