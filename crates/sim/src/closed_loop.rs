@@ -82,6 +82,17 @@ impl<'a> ClosedLoop<'a> {
                 CRUISE_GAIN_PER_S * (speed_mps - self.plant.state().body.vx_mps)
             }
             SpeedControl::Driver => cmd.longitudinal_accel_cmd_mps2,
+            SpeedControl::CruiseThenBrake {
+                speed_mps,
+                brake_at_s,
+                decel_mps2,
+            } => {
+                if self.time_s >= brake_at_s {
+                    -decel_mps2
+                } else {
+                    CRUISE_GAIN_PER_S * (speed_mps - self.plant.state().body.vx_mps)
+                }
+            }
         };
         let input = PlantInput {
             hand_torque_nm: sanitize(cmd.hand_torque_nm),

@@ -50,6 +50,7 @@ pub fn test_title(kind: ScenarioKind) -> &'static str {
         ScenarioKind::Return => "return-to-center",
         ScenarioKind::Course => "course",
         ScenarioKind::SineSteer => "sine steer",
+        ScenarioKind::BrakeInTurn => "braking in a turn",
     }
 }
 

@@ -3,9 +3,11 @@
 //!
 //! [`compute`] picks the metric set from the scenario kind: on-center loop metrics, double
 //! lane change cone hits and peaks, static-steering effort and hysteresis, return-to-center
-//! residual and overshoot, the course summary, or the sine steer's frequency response; plus intensity tracking whenever the trace
+//! residual and overshoot, the course summary, the sine steer's frequency response, or the
+//! brake-in-turn's combined acceleration; plus intensity tracking whenever the trace
 //! carries a target (the personalized controller).
 
+pub mod brake_in_turn;
 pub mod course;
 pub mod double_lane_change;
 pub mod on_center;
@@ -15,6 +17,7 @@ pub mod sine_steer;
 pub mod static_steering;
 pub mod tracking;
 
+pub use brake_in_turn::BrakeInTurnMetrics;
 pub use course::CourseMetrics;
 pub use double_lane_change::DoubleLaneChangeMetrics;
 pub use on_center::OnCenterMetrics;
@@ -134,6 +137,9 @@ pub struct RunMetrics {
     /// Sine-steer frequency response.
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub sine_steer: Option<SineSteerMetrics>,
+    /// Brake-in-turn combined acceleration.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub brake_in_turn: Option<BrakeInTurnMetrics>,
     /// Intensity tracking (personalized controller only).
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub tracking: Option<TrackingMetrics>,
@@ -185,6 +191,7 @@ pub fn compute(
         return_to_center: None,
         course: None,
         sine_steer: None,
+        brake_in_turn: None,
         tracking: tracking::tracking_metrics(&window),
     };
     match scenario.kind {
@@ -233,6 +240,18 @@ pub fn compute(
                 )
                 .ok_or(MetricsError::NoSinusoid)?,
             );
+        }
+        ScenarioKind::BrakeInTurn => {
+            let brake_at_s = match scenario.speed_control {
+                crate::scenario::SpeedControl::CruiseThenBrake { brake_at_s, .. } => brake_at_s,
+                _ => f64::INFINITY,
+            };
+            m.brake_in_turn = Some(brake_in_turn::brake_in_turn_metrics(
+                &col(|s| s.time_s),
+                &col(|s| s.longitudinal_accel_mps2),
+                &col(|s| s.lateral_accel_mps2),
+                brake_at_s,
+            ));
         }
     }
     Ok(m)

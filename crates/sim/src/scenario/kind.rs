@@ -20,11 +20,13 @@ pub enum ScenarioKind {
     Course,
     /// ISO 7401 continuous sinusoidal steering (frequency response).
     SineSteer,
+    /// ISO 7975 braking in a turn (friction circle).
+    BrakeInTurn,
 }
 
 /// A scenario name that is not one of [`ScenarioKind::NAMES`].
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
-#[error("unknown scenario `{name}`; valid scenarios are: static, dlc, on-center, return, course, sine-steer")]
+#[error("unknown scenario `{name}`; valid scenarios are: static, dlc, on-center, return, course, sine-steer, brake-in-turn")]
 pub struct UnknownScenario {
     /// The name given.
     pub name: String,
@@ -32,23 +34,25 @@ pub struct UnknownScenario {
 
 impl ScenarioKind {
     /// All kinds, in CLI order.
-    pub const ALL: [ScenarioKind; 6] = [
+    pub const ALL: [ScenarioKind; 7] = [
         ScenarioKind::Static,
         ScenarioKind::Dlc,
         ScenarioKind::OnCenter,
         ScenarioKind::Return,
         ScenarioKind::Course,
         ScenarioKind::SineSteer,
+        ScenarioKind::BrakeInTurn,
     ];
 
     /// The CLI names, in the order of [`ScenarioKind::ALL`].
-    pub const NAMES: [&'static str; 6] = [
+    pub const NAMES: [&'static str; 7] = [
         "static",
         "dlc",
         "on-center",
         "return",
         "course",
         "sine-steer",
+        "brake-in-turn",
     ];
 
     /// The CLI name.
@@ -60,6 +64,7 @@ impl ScenarioKind {
             ScenarioKind::Return => "return",
             ScenarioKind::Course => "course",
             ScenarioKind::SineSteer => "sine-steer",
+            ScenarioKind::BrakeInTurn => "brake-in-turn",
         }
     }
 }

@@ -1,10 +1,11 @@
 //! Scenarios as data: static steering, double lane change, on-center, return-to-center, course,
-//! sine steer.
+//! sine steer, braking in a turn.
 //!
 //! A [`Scenario`] is a pure description: how long, how fast, who drives and along what path,
 //! where the cones stand. The runner executes it; [`Scenario::build_driver`] turns its driver
 //! description into a [`Driver`]. Builders for the standard tests live one per file.
 
+pub mod brake_in_turn;
 pub mod course;
 pub mod double_lane_change;
 pub mod kind;
@@ -77,6 +78,16 @@ pub enum SpeedControl {
     },
     /// The driver's `longitudinal_accel_cmd_mps2` drives the car.
     Driver,
+    /// Cruise at `speed_mps` until `brake_at_s`, then demand a constant deceleration (the
+    /// driver's demand is ignored).
+    CruiseThenBrake {
+        /// Held speed before braking.
+        speed_mps: f64,
+        /// When the brakes come on.
+        brake_at_s: f64,
+        /// Deceleration demand from then on (positive).
+        decel_mps2: f64,
+    },
 }
 
 /// Description of the driver a scenario needs (built by [`Scenario::build_driver`]).
@@ -209,7 +220,8 @@ impl Scenario {
     /// Speed the scenario is run at: the cruise speed, else the initial speed.
     pub fn nominal_speed_mps(&self) -> f64 {
         match self.speed_control {
-            SpeedControl::Cruise { speed_mps } => speed_mps,
+            SpeedControl::Cruise { speed_mps }
+            | SpeedControl::CruiseThenBrake { speed_mps, .. } => speed_mps,
             SpeedControl::Driver => self.initial_speed_mps,
         }
     }
@@ -218,7 +230,9 @@ impl Scenario {
 /// The standard scenario of `kind` with its defaults: static at standstill, double
 /// lane change at 60 km/h for `ctx`'s vehicle width, robot on-center weave at 100 km/h, 0.2 Hz,
 /// 0.2 g, return from 90 deg at 35 km/h, the course sized for `style`, and the sine steer at
-/// 60 km/h, 1 Hz, 10 deg (other frequencies and amplitudes: [`sine_steer::sine_steer`]). `speed_mps`
+/// 60 km/h, 1 Hz, 10 deg (other frequencies and amplitudes: [`sine_steer::sine_steer`]), and the
+/// brake-in-turn at 80 km/h, 0.7 g on a dry road, 4 m/s^2 (other roads, levels and decelerations:
+/// [`brake_in_turn::brake_in_turn`]). `speed_mps`
 /// overrides the speed, except on the course, where the driver chooses it (giving one there is
 /// an error).
 pub fn standard_scenario(
@@ -247,6 +261,12 @@ pub fn standard_scenario(
             speed_mps.unwrap_or(sine_steer::SINE_STEER_SPEED_MPS),
             sine_steer::SINE_STEER_FREQUENCY_HZ,
             sine_steer::SINE_STEER_AMPLITUDE_RAD,
+        ),
+        ScenarioKind::BrakeInTurn => brake_in_turn::brake_in_turn(
+            ctx,
+            speed_mps.unwrap_or(brake_in_turn::BRAKE_IN_TURN_SPEED_MPS),
+            brake_in_turn::BRAKE_IN_TURN_LATERAL_ACCEL_MPS2,
+            brake_in_turn::BRAKE_IN_TURN_DECEL_MPS2,
         ),
         ScenarioKind::Course => match speed_mps {
             None => course::course_for_driver(style),

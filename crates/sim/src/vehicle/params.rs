@@ -88,8 +88,12 @@ pub const TYPICAL_FRONT_ROLL_STIFFNESS_SHARE: f64 = 0.6;
 pub const TYPICAL_TIRE_LOAD_SENSITIVITY: f64 = 0.1;
 /// Sliding over peak friction: assumed, a typical locked-wheel over peak ratio on asphalt.
 pub const TYPICAL_SLIDING_FRICTION_RATIO: f64 = 0.8;
-/// Front share of the brake force: assumed, a typical fixed brake balance of a front-heavy car.
-pub const TYPICAL_FRONT_BRAKE_SHARE: f64 = 0.7;
+/// Front share of the brake force, a fixed balance: the front axle must reach its grip before the
+/// rear at every deceleration up to 0.8 g (the braking-distribution rule of UN ECE Regulation
+/// 13-H), so the share is at least the ideal one at 0.8 g, (lr + 0.8 h) / L: 0.785 for `paper`
+/// (lr 1.68 m, h 0.55 m, L 2.70 m), 0.76 for `rav4-2017`. 0.78 rounds the former, assumed for
+/// both (not a measured balance).
+pub const TYPICAL_FRONT_BRAKE_SHARE: f64 = 0.78;
 /// Front share of the drive force: front-wheel drive, assumed (transverse engine).
 pub const TYPICAL_FRONT_DRIVE_SHARE: f64 = 1.0;
 

@@ -162,6 +162,7 @@ pub fn run_with_substeps(
         let ax = match scenario.speed_control {
             SpeedControl::Cruise { speed_mps } => 2.0 * (speed_mps - plant.vx),
             SpeedControl::Driver => cmd.longitudinal_accel_cmd_mps2,
+            SpeedControl::CruiseThenBrake { .. } => unimplemented!("not used by the driver tests"),
         };
         if k % 10 == 0 {
             out.push(plant.sample(t, cmd.hand_torque_nm));
