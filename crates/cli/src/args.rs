@@ -43,6 +43,8 @@ pub enum ScenarioArg {
     /// ISO 7401 continuous sinusoidal steering (yaw-rate and lateral-acceleration frequency
     /// response).
     SineSteer,
+    /// ISO 7975 braking in a turn (friction circle): a robot-held turn, then braking.
+    BrakeInTurn,
 }
 
 impl From<ScenarioArg> for ScenarioKind {
@@ -54,6 +56,7 @@ impl From<ScenarioArg> for ScenarioKind {
             ScenarioArg::Return => ScenarioKind::Return,
             ScenarioArg::Course => ScenarioKind::Course,
             ScenarioArg::SineSteer => ScenarioKind::SineSteer,
+            ScenarioArg::BrakeInTurn => ScenarioKind::BrakeInTurn,
         }
     }
 }

@@ -17,13 +17,16 @@ use steerfeel_sim::eps::{EpsParams, FrictionModel, FrictionParams};
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::plant_variation::PlantVariation;
 use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
+use steerfeel_sim::scenario::brake_in_turn::{
+    brake_in_turn, lateral_accel_for_mu_mps2, BRAKE_IN_TURN_DECEL_MPS2, BRAKE_IN_TURN_SPEED_MPS,
+};
 use steerfeel_sim::scenario::sine_steer::{
     sine_steer, SINE_STEER_AMPLITUDE_RAD, SINE_STEER_FREQUENCY_HZ, SINE_STEER_SPEED_MPS,
 };
 use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
 use steerfeel_sim::sensors::{SensorConfig, SensorMode};
 use steerfeel_sim::trace::{trace_to_csv, CsvColumns};
-use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
+use steerfeel_sim::vehicle::{RoadSurface, TireForceModel, VehicleParams};
 
 use crate::args::{ModeArg, ScenarioArg, SensorsArg, StyleArg};
 
@@ -34,6 +37,8 @@ const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario on-center --sensors realistic --log-rate-hz 1000 --out oc.csv
   steerfeel simulate --scenario course --driver-style aggressive --seed 7 --out course.csv
   steerfeel simulate --scenario sine-steer --frequency-hz 2 --relaxation-length-m 0.5 --out sine.csv
+  steerfeel simulate --scenario brake-in-turn --tire-forces combined --mu 0.3 --out bit.csv --metrics bit.json
+  steerfeel simulate --scenario brake-in-turn --tire-forces combined --decel-mps2 6 --out bit.csv
   steerfeel simulate --scenario dlc --controller personalized --style aggressive --out dlc.csv
   steerfeel simulate --scenario dlc --controller none --out unassisted.csv
   steerfeel simulate --scenario on-center --controller personalized --tracker mpc --out oc.csv
@@ -58,6 +63,9 @@ pub struct SimulateArgs {
     /// Sine steer only: steering-wheel amplitude in degrees (default 10).
     #[arg(long)]
     amplitude_deg: Option<f64>,
+    /// Brake-in-turn only: deceleration demand in m/s^2 once the brakes come on (default 4).
+    #[arg(long, allow_negative_numbers = true)]
+    decel_mps2: Option<f64>,
     /// Road friction coefficient: 1.0 dry, 0.5 wet, 0.3 snow.
     #[arg(long, default_value_t = 1.0)]
     mu: f64,
@@ -123,6 +131,29 @@ pub struct SimulateArgs {
     /// Column and rack friction law (docs/plant.md).
     #[arg(long, value_enum, default_value_t = FrictionArg::Smooth)]
     friction: FrictionArg,
+    /// Tire-force model, overriding the vehicle's: static loads in pure lateral slip, or load
+    /// transfer with combined slip (friction circle; docs/plant.md). Default: the vehicle's
+    /// (static for every preset).
+    #[arg(long, value_enum)]
+    tire_forces: Option<TireForcesArg>,
+}
+
+/// The tire-force model on the command line.
+#[derive(Clone, Copy, ValueEnum, PartialEq, Eq)]
+pub enum TireForcesArg {
+    /// Static axle loads, pure lateral slip, braking around the tires (the model before).
+    Static,
+    /// Load transfer, load-sensitive tires, peak and sliding friction, friction circle.
+    Combined,
+}
+
+impl From<TireForcesArg> for TireForceModel {
+    fn from(t: TireForcesArg) -> TireForceModel {
+        match t {
+            TireForcesArg::Static => TireForceModel::Static,
+            TireForcesArg::Combined => TireForceModel::Combined,
+        }
+    }
 }
 
 /// The column friction law on the command line.
@@ -182,10 +213,31 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             .validate()
             .context("--relaxation-length-m (0 to 2 m)")?;
     }
+    if let Some(model) = args.tire_forces {
+        vehicle.tire_force_model = model.into();
+    }
+    if let Some(d) = args.decel_mps2 {
+        if kind != ScenarioKind::BrakeInTurn {
+            bail!("--decel-mps2 applies to --scenario brake-in-turn only");
+        }
+        if !(d.is_finite() && d > 0.0 && d <= 15.0) {
+            bail!("--decel-mps2 must be in (0, 15] m/s^2, got {d}");
+        }
+    }
     let style = StyleParams::typical(args.driver_style.into());
     let ctx = driver_context(&vehicle);
     let speed_mps = args.speed_kph.map(|v| v / 3.6);
-    let scenario = if kind == ScenarioKind::SineSteer {
+    let scenario = if kind == ScenarioKind::BrakeInTurn {
+        if args.frequency_hz.is_some() || args.amplitude_deg.is_some() {
+            bail!("--frequency-hz and --amplitude-deg apply to --scenario sine-steer only");
+        }
+        brake_in_turn(
+            &ctx,
+            speed_mps.unwrap_or(BRAKE_IN_TURN_SPEED_MPS),
+            lateral_accel_for_mu_mps2(args.mu),
+            args.decel_mps2.unwrap_or(BRAKE_IN_TURN_DECEL_MPS2),
+        )
+    } else if kind == ScenarioKind::SineSteer {
         sine_steer(
             speed_mps.unwrap_or(SINE_STEER_SPEED_MPS),
             args.frequency_hz.unwrap_or(SINE_STEER_FREQUENCY_HZ),

@@ -1,5 +1,5 @@
 //! `steerfeel vehicle info`: mass, axle distances, yaw inertia, axle cornering stiffnesses, tire
-//! relaxation lengths, understeer gradient, characteristic or critical speed, and stability. `steerfeel vehicle calibration`: the personalized controller's complete
+//! relaxation lengths, CG height and track (load transfer), understeer gradient, characteristic or critical speed, and stability. `steerfeel vehicle calibration`: the personalized controller's complete
 //! default calibration for a vehicle, as the TOML `simulate --calibration` reads.
 
 use anyhow::Result;
@@ -70,6 +70,9 @@ struct VehicleInfo {
     rear_cornering_stiffness_n_per_rad: f64,
     front_relaxation_length_m: f64,
     rear_relaxation_length_m: f64,
+    cg_height_m: f64,
+    track_width_m: f64,
+    tire_force_model: String,
     steering_ratio: f64,
     understeer_gradient_deg_per_g: f64,
     critical_speed_kph: Option<f64>,
@@ -123,6 +126,9 @@ fn info(args: &InfoArgs) -> Result<()> {
         rear_cornering_stiffness_n_per_rad: v.rear_cornering_stiffness_n_per_rad,
         front_relaxation_length_m: v.front_relaxation_length_m,
         rear_relaxation_length_m: v.rear_relaxation_length_m,
+        cg_height_m: v.cg_height_m,
+        track_width_m: v.track_width_m,
+        tire_force_model: v.tire_force_model.name().to_string(),
         steering_ratio: v.steering_ratio,
         understeer_gradient_deg_per_g: v.understeer_gradient_deg_per_g(),
         critical_speed_kph: v.critical_speed_mps().map(|s| s * 3.6),
@@ -150,6 +156,10 @@ fn info(args: &InfoArgs) -> Result<()> {
     println!(
         "relaxation length       {:.2} m / {:.2} m front / rear",
         info.front_relaxation_length_m, info.rear_relaxation_length_m
+    );
+    println!(
+        "CG height, track        {:.2} m, {:.2} m (tire forces: {})",
+        info.cg_height_m, info.track_width_m, info.tire_force_model
     );
     println!("steering ratio          {:.2}", info.steering_ratio);
     println!(
