@@ -121,7 +121,7 @@ fn unknown_scenario_lists_valid_names() {
     assert_eq!(
         e.to_string(),
         "unknown scenario `lane-change`; valid scenarios are: static, dlc, on-center, return, \
-         course, sine-steer"
+         course, sine-steer, brake-in-turn"
     );
 }
 
