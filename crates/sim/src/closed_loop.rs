@@ -82,6 +82,17 @@ impl<'a> ClosedLoop<'a> {
                 CRUISE_GAIN_PER_S * (speed_mps - self.plant.state().body.vx_mps)
             }
             SpeedControl::Driver => cmd.longitudinal_accel_cmd_mps2,
+            SpeedControl::CruiseThenBrake {
+                speed_mps,
+                brake_at_s,
+                decel_mps2,
+            } => {
+                if self.time_s >= brake_at_s {
+                    -decel_mps2
+                } else {
+                    CRUISE_GAIN_PER_S * (speed_mps - self.plant.state().body.vx_mps)
+                }
+            }
         };
         let input = PlantInput {
             hand_torque_nm: sanitize(cmd.hand_torque_nm),
@@ -133,6 +144,7 @@ fn sample_of(plant: &Plant, time_s: f64, hand_torque_nm: f64, signals: &FeelSign
         x_m: s.body.x_m,
         y_m: s.body.y_m,
         yaw_rad: s.body.yaw_rad,
+        longitudinal_accel_mps2: o.longitudinal_accel_mps2,
         target_intensity_mps2: signals.target_intensity_mps2,
         intensity_mps2: signals.intensity_mps2,
         intended_torque_nm: signals.intended_torque_nm,
