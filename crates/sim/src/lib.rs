@@ -7,6 +7,7 @@ pub mod compare;
 pub mod controller;
 pub mod driver;
 pub mod eps;
+pub mod fidelity;
 pub mod identification;
 pub mod margin_sweep;
 pub mod metrics;

@@ -14,15 +14,20 @@
 use serde::{Deserialize, Serialize};
 
 /// Which friction law the column uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum FrictionModel {
-    /// Smoothed Coulomb, `coulomb * tanh(rate / smoothing)`: never sticks, the wheel creeps. The
-    /// default until the three bars that stick-slip fails today pass (`docs/plant.md`).
-    #[default]
+    /// Smoothed Coulomb, `coulomb * tanh(rate / smoothing)`: never sticks, the wheel creeps.
     Smooth,
     /// Karnopp stick-slip: the column can stop and stay stopped below breakaway.
     StickSlip,
+}
+
+impl Default for FrictionModel {
+    /// The default plant fidelity's ([`crate::fidelity::PlantFidelity`]).
+    fn default() -> Self {
+        crate::fidelity::PlantFidelity::default().friction_model()
+    }
 }
 
 /// Parameters of the column friction, at the column.
@@ -57,7 +62,7 @@ pub struct FrictionParams {
 impl Default for FrictionParams {
     fn default() -> Self {
         FrictionParams {
-            model: FrictionModel::Smooth,
+            model: FrictionModel::default(),
             coulomb_nm: 1.0,
             breakaway_nm: 1.2,
             stribeck_radps: 0.1,

@@ -9,7 +9,7 @@ pub mod tire_force_model;
 pub use body::{BodyState, RoadSurface};
 pub use combined_slip::CombinedSlip;
 pub use params::{
-    VehicleError, VehicleParams, DEFAULT_RELAXATION_LENGTH_M, GRAVITY_MPS2,
+    default_relaxation_length_m, VehicleError, VehicleParams, GRAVITY_MPS2,
     PUBLISHED_RELAXATION_LENGTH_M,
 };
 pub use tire_force_model::{TireForceModel, UnknownTireForceModel};

@@ -2,6 +2,7 @@
 //! `steerfeel-core`'s [`SingleTrack`](steerfeel_core::SingleTrack), which this implements.
 
 use super::tire_force_model::TireForceModel;
+use crate::fidelity::PlantFidelity;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -35,7 +36,7 @@ pub struct VehicleParams {
     pub max_road_wheel_angle_rad: f64,
     /// Front tires' lateral relaxation length: the distance rolled for the slip angle to reach
     /// 63 % of a step (see `docs/plant.md`). 0 makes the tire respond instantaneously. May be left
-    /// out of a TOML file, then [`DEFAULT_RELAXATION_LENGTH_M`] (0, off).
+    /// out of a TOML file, then [`default_relaxation_length_m()`] (0, off).
     #[serde(default = "default_relaxation_length_m")]
     pub front_relaxation_length_m: f64,
     /// Rear tires' lateral relaxation length, as the front.
@@ -69,8 +70,9 @@ pub struct VehicleParams {
     /// be left out (then [`TYPICAL_FRONT_DRIVE_SHARE`]).
     #[serde(default = "typical_front_drive_share")]
     pub front_drive_share: f64,
-    /// How the tires make their forces: static axle loads and pure lateral slip (the default, the
-    /// model before load transfer), or load transfer with combined slip. May be left out.
+    /// How the tires make their forces: static axle loads and pure lateral slip (the model before
+    /// load transfer), or load transfer with combined slip. May be left out: the default plant
+    /// fidelity's ([`PlantFidelity::tire_force_model`]).
     #[serde(default)]
     pub tire_force_model: TireForceModel,
 }
@@ -119,19 +121,15 @@ fn typical_front_drive_share() -> f64 {
     TYPICAL_FRONT_DRIVE_SHARE
 }
 
-/// Lateral relaxation length of every preset's tires, front and rear, and of a vehicle file that
-/// leaves it out: 0, the instantaneous tire (off). With the lag on by default, one existing
-/// closed-loop bar fails (`docs/plant.md`, "Tire lag and the existing figures"), so it is
-/// selected per vehicle, e.g. [`PUBLISHED_RELAXATION_LENGTH_M`].
-pub const DEFAULT_RELAXATION_LENGTH_M: f64 = 0.0;
-
 /// A passenger-car tire's lateral relaxation length: the middle of the range 0.3-0.7 m Pacejka
 /// (*Tire and Vehicle Dynamics*) gives for passenger-car tires, the same for both axles for want
 /// of per-axle tire data (`docs/plant.md`).
 pub const PUBLISHED_RELAXATION_LENGTH_M: f64 = 0.5;
 
-fn default_relaxation_length_m() -> f64 {
-    DEFAULT_RELAXATION_LENGTH_M
+/// Lateral relaxation length of every preset's tires, front and rear, and of a vehicle file that
+/// leaves it out: the default plant fidelity's ([`PlantFidelity::relaxation_length_m`]).
+pub fn default_relaxation_length_m() -> f64 {
+    PlantFidelity::default().relaxation_length_m()
 }
 
 /// A vehicle parameter that is missing, non-finite or out of its physical range.
@@ -217,8 +215,8 @@ impl VehicleParams {
             length_m: 4.75,
             // 35 deg at the road wheel, 560 deg at the steering wheel with ratio 16.
             max_road_wheel_angle_rad: 35.0_f64.to_radians(),
-            front_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
-            rear_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
+            front_relaxation_length_m: default_relaxation_length_m(),
+            rear_relaxation_length_m: default_relaxation_length_m(),
             // Not in Table 3: typical mid-size car values, assumed (docs/plant.md).
             cg_height_m: TYPICAL_CG_HEIGHT_M,
             track_width_m: TYPICAL_TRACK_WIDTH_M,
@@ -227,7 +225,7 @@ impl VehicleParams {
             sliding_friction_ratio: TYPICAL_SLIDING_FRICTION_RATIO,
             front_brake_share: TYPICAL_FRONT_BRAKE_SHARE,
             front_drive_share: TYPICAL_FRONT_DRIVE_SHARE,
-            tire_force_model: TireForceModel::Static,
+            tire_force_model: TireForceModel::default(),
         }
     }
 
@@ -274,8 +272,8 @@ impl VehicleParams {
             width_m: 1.85,
             length_m: 4.60,
             max_road_wheel_angle_rad: 33.0_f64.to_radians(),
-            front_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
-            rear_relaxation_length_m: DEFAULT_RELAXATION_LENGTH_M,
+            front_relaxation_length_m: default_relaxation_length_m(),
+            rear_relaxation_length_m: default_relaxation_length_m(),
             // openpilot gives none of these: a compact SUV sits higher than the paper's car (CG
             // height assumed 0.65 m); the rest are the typical values, assumed.
             cg_height_m: RAV4_CG_HEIGHT_M,
@@ -285,7 +283,7 @@ impl VehicleParams {
             sliding_friction_ratio: TYPICAL_SLIDING_FRICTION_RATIO,
             front_brake_share: TYPICAL_FRONT_BRAKE_SHARE,
             front_drive_share: TYPICAL_FRONT_DRIVE_SHARE,
-            tire_force_model: TireForceModel::Static,
+            tire_force_model: TireForceModel::default(),
         }
     }
 
@@ -485,9 +483,9 @@ mod tests {
             .join("\n");
         assert_ne!(old, good);
         let v = VehicleParams::from_toml_str(&old, "old.toml").unwrap();
-        assert_eq!(v.front_relaxation_length_m, DEFAULT_RELAXATION_LENGTH_M);
-        assert_eq!(v.rear_relaxation_length_m, DEFAULT_RELAXATION_LENGTH_M);
-        assert_eq!(DEFAULT_RELAXATION_LENGTH_M, 0.0);
+        assert_eq!(v.front_relaxation_length_m, default_relaxation_length_m());
+        assert_eq!(v.rear_relaxation_length_m, default_relaxation_length_m());
+        assert_eq!(default_relaxation_length_m(), 0.0);
         let lagged = good.replace(
             "front_relaxation_length_m = 0.0",
             "front_relaxation_length_m = 0.5",

@@ -6,18 +6,24 @@ use std::fmt;
 use std::str::FromStr;
 
 /// The tire-force model of a vehicle.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum TireForceModel {
     /// Static axle loads, one Fiala tire per axle in pure lateral slip, and the longitudinal
     /// acceleration a lagged command clamped at 0.9 mu g that bypasses the tires: the model
-    /// before load transfer, every figure before it exactly (the default).
-    #[default]
+    /// before load transfer, every figure before it exactly.
     Static,
     /// Longitudinal and lateral load transfer, two load-sensitive brush tires per axle with peak
     /// and sliding friction, the brake and drive forces through the tires and a friction circle
     /// per wheel.
     Combined,
+}
+
+impl Default for TireForceModel {
+    /// The default plant fidelity's ([`crate::fidelity::PlantFidelity`]).
+    fn default() -> Self {
+        crate::fidelity::PlantFidelity::default().tire_force_model()
+    }
 }
 
 /// A tire-force model name that is neither `static` nor `combined`.
