@@ -3,6 +3,7 @@
 
 use crate::controller::{EcuSensors, EpsController, FeelSignals};
 use crate::driver::{Driver, DriverObservation};
+use crate::metrics::felt_torque::{FeltTorqueMeter, FeltTorqueMetrics};
 use crate::plant::{Plant, PlantInput};
 pub use crate::scenario::SpeedControl;
 use crate::sensors::SensorModel;
@@ -98,12 +99,26 @@ impl<'a> ClosedLoop<'a> {
 
     /// Runs for the whole duration and returns the logged trace (the first row is t = 0).
     pub fn run(&mut self, options: &RunOptions) -> Trace {
+        self.run_metered(options).0
+    }
+
+    /// Runs for the whole duration; returns the logged trace and the felt-torque metrics, which
+    /// see every 1 ms step whatever the logging rate.
+    pub fn run_metered(&mut self, options: &RunOptions) -> (Trace, FeltTorqueMetrics) {
         let steps = (options.duration_s / STEP_S).round() as usize;
         let every = options.log_every_steps.max(1);
         let mut trace = Vec::with_capacity(steps / every + 2);
-        trace.push(sample_of(&self.plant, self.time_s, 0.0, &FeelSignals::NONE));
+        let first = sample_of(&self.plant, self.time_s, 0.0, &FeelSignals::NONE);
+        let mut meter = FeltTorqueMeter::new(STEP_S);
+        meter.record(
+            first.time_s,
+            first.torsion_bar_torque_nm,
+            first.assist_torque_nm,
+        );
+        trace.push(first);
         for i in 0..steps {
             let row = self.step(options.speed_control);
+            meter.record(row.time_s, row.torsion_bar_torque_nm, row.assist_torque_nm);
             if i == 0 {
                 first_computed(&mut trace[0], &row);
             }
@@ -111,7 +126,7 @@ impl<'a> ClosedLoop<'a> {
                 trace.push(row);
             }
         }
-        trace
+        (trace, meter.metrics())
     }
 }
 

@@ -108,7 +108,9 @@ pub fn run_scenario(
         log_every_steps: ((1.0 / spec.log_rate_hz) / STEP_S).round().max(1.0) as usize,
     };
     let sensors = SensorModel::new(spec.sensors, spec.seed)?;
-    let trace = ClosedLoop::with_sensors(plant, controller, driver.as_mut(), sensors).run(&options);
-    let metrics = metrics::compute(sc, &trace, &footprint(&spec.plant.vehicle))?;
+    let (trace, felt) =
+        ClosedLoop::with_sensors(plant, controller, driver.as_mut(), sensors).run_metered(&options);
+    let mut metrics = metrics::compute(sc, &trace, &footprint(&spec.plant.vehicle))?;
+    metrics.felt_torque = Some(felt);
     Ok(RunResult { trace, metrics })
 }

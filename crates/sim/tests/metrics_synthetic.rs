@@ -333,3 +333,89 @@ fn empty_window_and_bad_footprint_are_errors() {
     let e = compute(&dlc, &straight_run(0.0), &bad).unwrap_err();
     assert!(e.to_string().contains("width_m"), "{e}");
 }
+
+mod felt_torque {
+    use std::f64::consts::PI;
+    use steerfeel_sim::metrics::felt_torque::{
+        FeltTorqueMeter, FeltTorqueMetrics, RIPPLE_CORNER_HZ, RIPPLE_SETTLE_S,
+    };
+
+    const DT_S: f64 = 0.001;
+
+    /// Feeds `steps` 1 ms samples of (torsion-bar torque, assist torque) at t = i dt.
+    fn meter(steps: usize, f: impl Fn(f64) -> (f64, f64)) -> FeltTorqueMetrics {
+        let mut m = FeltTorqueMeter::new(DT_S);
+        for i in 0..=steps {
+            let t = i as f64 * DT_S;
+            let (tb, assist) = f(t);
+            m.record(t, tb, assist);
+        }
+        m.metrics()
+    }
+
+    /// Gain of the bilinear, pre-warped second-order Butterworth high-pass at `f_hz`: the analog
+    /// gain r^2 / sqrt(1 + r^4) at the warped frequency ratio r = tan(pi f dt) / tan(pi f_c dt).
+    fn high_pass_gain(f_hz: f64) -> f64 {
+        let r = (PI * f_hz * DT_S).tan() / (PI * RIPPLE_CORNER_HZ * DT_S).tan();
+        r * r / (1.0 + r.powi(4)).sqrt()
+    }
+
+    #[test]
+    fn ripple_of_a_sine_is_its_rms_times_the_filter_gain() {
+        // 5 s: the window after 0.5 s holds whole periods of every frequency below.
+        for (f_hz, amp) in [(50.0, 0.8), (26.0, 2.0), (10.0, 1.0), (2.0, 3.0)] {
+            let m = meter(5000, |t| (amp * (2.0 * PI * f_hz * t).sin(), 0.0));
+            let want = amp / 2f64.sqrt() * high_pass_gain(f_hz);
+            // The filter's start transient (time constant 1/(sqrt2 pi f_c) = 23 ms) is over long
+            // before the 0.5 s window starts; what is left is the sampled sine's exact RMS.
+            assert!(
+                (m.torque_ripple_rms_nm - want).abs() < 2e-3 * want,
+                "{f_hz} Hz: {} vs {want}",
+                m.torque_ripple_rms_nm
+            );
+        }
+        // At the corner the gain is 1/sqrt2 by construction.
+        assert!((high_pass_gain(RIPPLE_CORNER_HZ) - 0.5f64.sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn ripple_ignores_steering_and_a_constant_but_sees_buzz_on_top() {
+        // A 0.2 Hz weave of 2 Nm on a 1 Nm offset: gain (0.02)^2, so below 1 mNm.
+        let weave = |t: f64| 1.0 + 2.0 * (2.0 * PI * 0.2 * t).sin();
+        let m = meter(10_000, |t| (weave(t), 0.0));
+        assert!(m.torque_ripple_rms_nm < 1e-3, "{}", m.torque_ripple_rms_nm);
+        // The same weave with a 0.1 Nm, 40 Hz buzz: the ripple is the buzz's filtered RMS.
+        let m = meter(10_000, |t| {
+            (weave(t) + 0.1 * (2.0 * PI * 40.0 * t).sin(), 0.0)
+        });
+        let want = 0.1 / 2f64.sqrt() * high_pass_gain(40.0);
+        assert!((m.torque_ripple_rms_nm - want).abs() < 0.01 * want);
+        // Buzz only before the settle time does not count.
+        let m = meter(5000, |t| {
+            let buzz = if t < RIPPLE_SETTLE_S - 0.2 { 1.0 } else { 0.0 };
+            (buzz * (2.0 * PI * 40.0 * t).sin(), 0.0)
+        });
+        assert!(m.torque_ripple_rms_nm < 1e-3, "{}", m.torque_ripple_rms_nm);
+    }
+
+    #[test]
+    fn assist_rate_and_peak_torque() {
+        // A 300 Nm/s ramp to 3 Nm, a 2 Nm step at 2 s, and a 0.25 Hz torque of 3 Nm amplitude
+        // that peaks exactly on a sample (t = 1 s).
+        let m = meter(4000, |t| {
+            let ramp = (300.0 * t).min(3.0);
+            let step = if t >= 2.0 { 2.0 } else { 0.0 };
+            (3.0 * (2.0 * PI * 0.25 * t).sin(), ramp + step)
+        });
+        assert!((m.assist_rate_max_nm_per_s - 2.0 / DT_S).abs() < 1e-6);
+        assert!((m.peak_driver_torque_nm - 3.0).abs() < 1e-12);
+        let m = meter(4000, |t| (-1.5, (300.0 * t).min(3.0)));
+        assert!((m.assist_rate_max_nm_per_s - 300.0).abs() < 1e-6);
+        assert_eq!(m.peak_driver_torque_nm, 1.5);
+        assert!(
+            m.torque_ripple_rms_nm.abs() < 1e-12,
+            "constant torque: {}",
+            m.torque_ripple_rms_nm
+        );
+    }
+}

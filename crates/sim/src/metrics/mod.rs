@@ -8,6 +8,7 @@
 
 pub mod course;
 pub mod double_lane_change;
+pub mod felt_torque;
 pub mod on_center;
 pub mod return_to_center;
 pub mod signal;
@@ -17,6 +18,7 @@ pub mod tracking;
 
 pub use course::CourseMetrics;
 pub use double_lane_change::DoubleLaneChangeMetrics;
+pub use felt_torque::FeltTorqueMetrics;
 pub use on_center::OnCenterMetrics;
 pub use return_to_center::ReturnMetrics;
 pub use sine_steer::SineSteerMetrics;
@@ -137,6 +139,11 @@ pub struct RunMetrics {
     /// Intensity tracking (personalized controller only).
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub tracking: Option<TrackingMetrics>,
+    /// Felt torque, at the 1 kHz loop rate: set by the run itself
+    /// ([`crate::runner::run_scenario`]), since a logged trace may be decimated; `None` from
+    /// [`compute`] alone.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub felt_torque: Option<FeltTorqueMetrics>,
 }
 
 impl RunMetrics {
@@ -186,6 +193,7 @@ pub fn compute(
         course: None,
         sine_steer: None,
         tracking: tracking::tracking_metrics(&window),
+        felt_torque: None,
     };
     match scenario.kind {
         ScenarioKind::OnCenter => {

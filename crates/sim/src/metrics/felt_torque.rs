@@ -1,0 +1,139 @@
+//! Metrics of the torque the driver feels, computed at the 1 kHz loop rate while the run goes on,
+//! so they do not depend on the logging rate: the torsion-bar torque's ripple above 10 Hz, the
+//! fastest change of the assist torque, and the peak torsion-bar torque. Definitions:
+//! `docs/metrics.md`, "Felt torque".
+
+use serde::Serialize;
+
+/// Corner frequency of the ripple high-pass, Hz (the definition: what is above the
+/// driver's own steering bandwidth is buzz, not feel).
+pub const RIPPLE_CORNER_HZ: f64 = 10.0;
+
+/// Time from the start of the run before the ripple counts, s (the start-up transient of the
+/// initial state and of the filter itself is not ripple).
+pub const RIPPLE_SETTLE_S: f64 = 0.5;
+
+/// The felt-torque metrics of one run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FeltTorqueMetrics {
+    /// RMS of the torsion-bar torque high-passed at [`RIPPLE_CORNER_HZ`] (second-order
+    /// Butterworth), over the run after [`RIPPLE_SETTLE_S`], Nm.
+    pub torque_ripple_rms_nm: f64,
+    /// Largest |d(assist torque)/dt| between consecutive 1 ms steps, over the whole run, Nm/s.
+    pub assist_rate_max_nm_per_s: f64,
+    /// Largest |torsion-bar torque| over the whole run, Nm.
+    pub peak_driver_torque_nm: f64,
+}
+
+/// Second-order Butterworth high-pass by the bilinear transform, pre-warped so its -3 dB point
+/// is exactly at the corner; direct form II transposed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ButterworthHighPass {
+    b0: f64,
+    b1: f64,
+    b2: f64,
+    a1: f64,
+    a2: f64,
+    z1: f64,
+    z2: f64,
+}
+
+impl ButterworthHighPass {
+    /// A filter with corner `corner_hz` at sample period `dt_s` (`corner_hz < 0.5 / dt_s`).
+    pub fn new(corner_hz: f64, dt_s: f64) -> Self {
+        // Analog prototype s^2 / (s^2 + sqrt2 wc s + wc^2), s = K (z - 1)/(z + 1), K = 2/dt,
+        // with wc pre-warped: wc = K tan(pi f_c dt).
+        let k = 2.0 / dt_s;
+        let wc = k * (std::f64::consts::PI * corner_hz * dt_s).tan();
+        let sqrt2 = std::f64::consts::SQRT_2;
+        let d = k * k + sqrt2 * wc * k + wc * wc;
+        Self {
+            b0: k * k / d,
+            b1: -2.0 * k * k / d,
+            b2: k * k / d,
+            a1: (2.0 * wc * wc - 2.0 * k * k) / d,
+            a2: (k * k - sqrt2 * wc * k + wc * wc) / d,
+            z1: 0.0,
+            z2: 0.0,
+        }
+    }
+
+    /// Starts the filter in steady state on a constant input `x0` (its output is then zero).
+    pub fn settled_on(mut self, x0: f64) -> Self {
+        // Steady state of DF-II transposed for constant x with y = 0: z1 = -b0 x0, z2 = b2 x0.
+        self.z1 = -self.b0 * x0;
+        self.z2 = self.b2 * x0;
+        self
+    }
+
+    /// One sample.
+    pub fn update(&mut self, x: f64) -> f64 {
+        let y = self.b0 * x + self.z1;
+        self.z1 = self.b1 * x - self.a1 * y + self.z2;
+        self.z2 = self.b2 * x - self.a2 * y;
+        y
+    }
+}
+
+/// Accumulates [`FeltTorqueMetrics`] one loop step at a time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FeltTorqueMeter {
+    dt_s: f64,
+    high_pass: Option<ButterworthHighPass>,
+    last_assist_nm: Option<f64>,
+    sum_sq_nm2: f64,
+    count: u64,
+    rate_max_nm_per_s: f64,
+    peak_nm: f64,
+}
+
+impl FeltTorqueMeter {
+    /// A meter for samples `dt_s` apart (the loop period).
+    pub fn new(dt_s: f64) -> Self {
+        Self {
+            dt_s,
+            high_pass: None,
+            last_assist_nm: None,
+            sum_sq_nm2: 0.0,
+            count: 0,
+            rate_max_nm_per_s: 0.0,
+            peak_nm: 0.0,
+        }
+    }
+
+    /// One sample at time `time_s` from the start of the run. Non-finite samples are skipped.
+    pub fn record(&mut self, time_s: f64, torsion_bar_torque_nm: f64, assist_torque_nm: f64) {
+        if torsion_bar_torque_nm.is_finite() {
+            let hp = self.high_pass.get_or_insert_with(|| {
+                ButterworthHighPass::new(RIPPLE_CORNER_HZ, self.dt_s)
+                    .settled_on(torsion_bar_torque_nm)
+            });
+            let ripple = hp.update(torsion_bar_torque_nm);
+            if time_s >= RIPPLE_SETTLE_S {
+                self.sum_sq_nm2 += ripple * ripple;
+                self.count += 1;
+            }
+            self.peak_nm = self.peak_nm.max(torsion_bar_torque_nm.abs());
+        }
+        if assist_torque_nm.is_finite() {
+            if let Some(last) = self.last_assist_nm {
+                let rate = (assist_torque_nm - last).abs() / self.dt_s;
+                self.rate_max_nm_per_s = self.rate_max_nm_per_s.max(rate);
+            }
+            self.last_assist_nm = Some(assist_torque_nm);
+        }
+    }
+
+    /// The metrics so far (the ripple is NaN before any sample after [`RIPPLE_SETTLE_S`]).
+    pub fn metrics(&self) -> FeltTorqueMetrics {
+        FeltTorqueMetrics {
+            torque_ripple_rms_nm: if self.count == 0 {
+                f64::NAN
+            } else {
+                (self.sum_sq_nm2 / self.count as f64).sqrt()
+            },
+            assist_rate_max_nm_per_s: self.rate_max_nm_per_s,
+            peak_driver_torque_nm: self.peak_nm,
+        }
+    }
+}
