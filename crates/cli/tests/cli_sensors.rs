@@ -151,3 +151,52 @@ fn ecu_columns_come_after_the_old_ones_and_the_flag_is_checked() {
     assert!(!o.status.success());
     assert!(stderr(&o).contains("realistic"), "{}", stderr(&o));
 }
+
+#[test]
+fn the_plant_switch_sets_every_realism_and_a_flag_overrides_its_part() {
+    let col = |h: &[String], name: &str| h.iter().position(|c| c == name).unwrap();
+    // The ECU reads at the start of each 1 ms step, so a row's `ecu_` value is the state the row
+    // before it logged (to the CSV's six decimals).
+    let max_gap = |h: &[String], rows: &[Vec<f64>], ecu: &str, truth: &str| {
+        let (e, t) = (col(h, ecu), col(h, truth));
+        rows.windows(2)
+            .skip(1)
+            .map(|w| (w[1][e] - w[0][t]).abs())
+            .fold(0.0, f64::max)
+    };
+    let args = ["--scenario", "on-center", "--speed-kph", "60"];
+    // Realistic: the ECU's yaw rate is measured (quantized, noisy, biased), not the state.
+    let (h, rows) = simulate_1khz(
+        "plant-real",
+        &[&args[..], &["--plant", "realistic"]].concat(),
+    );
+    assert!(max_gap(&h, &rows, "ecu_yaw_rate_radps", "yaw_rate_radps") > 1e-3);
+    // Ideal: exactly the state, and byte for byte the run that names no plant.
+    let (h, ideal) = simulate_1khz("plant-ideal", &[&args[..], &["--plant", "ideal"]].concat());
+    assert!(max_gap(&h, &ideal, "ecu_yaw_rate_radps", "yaw_rate_radps") < 1e-6);
+    let (_, default) = simulate_1khz("plant-default", &args);
+    assert_eq!(ideal, default);
+    // `--sensors ideal` overrides the sensors alone: the ECU reads the state, but the plant is
+    // still the realistic one (stick-slip, tire lag, combined slip), so the run differs from ideal.
+    let (h, mixed) = simulate_1khz(
+        "plant-mixed",
+        &[&args[..], &["--plant", "realistic", "--sensors", "ideal"]].concat(),
+    );
+    assert!(max_gap(&h, &mixed, "ecu_yaw_rate_radps", "yaw_rate_radps") < 1e-6);
+    let yaw = col(&h, "yaw_rate_radps");
+    assert!(mixed
+        .iter()
+        .zip(&ideal)
+        .any(|(m, i)| (m[yaw] - i[yaw]).abs() > 1e-6));
+    let o = steerfeel(&[
+        "simulate",
+        "--scenario",
+        "return",
+        "--plant",
+        "exact",
+        "--out",
+        "x.csv",
+    ]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("realistic"), "{}", stderr(&o));
+}

@@ -15,6 +15,7 @@ use steerfeel_sim::controller::{
 use steerfeel_sim::driver::style_params::StyleParams;
 use steerfeel_sim::driver::ArmModel;
 use steerfeel_sim::eps::{EpsParams, FrictionModel, FrictionParams};
+use steerfeel_sim::fidelity::PlantFidelity;
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::plant_variation::PlantVariation;
 use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
@@ -36,6 +37,7 @@ const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario return --friction stick-slip --out ret.csv --metrics ret.json
   steerfeel simulate --scenario on-center --mu 0.5 --out oc.csv --metrics oc.json
   steerfeel simulate --scenario on-center --sensors realistic --log-rate-hz 1000 --out oc.csv
+  steerfeel simulate --scenario dlc --plant realistic --out dlc-realistic.csv
   steerfeel simulate --scenario course --driver-style aggressive --seed 7 --out course.csv
   steerfeel simulate --scenario sine-steer --frequency-hz 2 --relaxation-length-m 0.5 --out sine.csv
   steerfeel simulate --scenario brake-in-turn --tire-forces combined --mu 0.3 --out bit.csv --metrics bit.json
@@ -132,16 +134,43 @@ pub struct SimulateArgs {
     /// What the ECU measures: realistic sensors (noise, resolution, bias, bus rate and latency;
     /// figures in docs/plant.md) or the plant's exact state. The CSV's `ecu_` columns log what
     /// the controller was given.
-    #[arg(long, value_enum, default_value_t = SensorsArg::from(SensorMode::default()))]
-    sensors: SensorsArg,
-    /// Column and rack friction law (docs/plant.md).
-    #[arg(long, value_enum, default_value_t = FrictionArg::Smooth)]
-    friction: FrictionArg,
+    /// Default: the plant fidelity's.
+    #[arg(long, value_enum)]
+    sensors: Option<SensorsArg>,
+    /// Column and rack friction law (docs/plant.md). Default: the plant fidelity's.
+    #[arg(long, value_enum)]
+    friction: Option<FrictionArg>,
     /// Tire-force model, overriding the vehicle's: static loads in pure lateral slip, or load
     /// transfer with combined slip (friction circle; docs/plant.md). Default: the vehicle's
-    /// (static for every preset).
+    /// (for a preset, the plant fidelity's).
     #[arg(long, value_enum)]
     tire_forces: Option<TireForcesArg>,
+    /// How much of a real car the plant holds, as one switch: realistic (measured sensors,
+    /// stick-slip friction, 0.5 m tire relaxation, load transfer and combined slip) or ideal (exact
+    /// state, smooth friction, instantaneous tires, static loads). Given, it also sets the
+    /// vehicle's relaxation lengths and tire-force model; `--sensors`, `--friction`,
+    /// `--relaxation-length-m` and `--tire-forces` override its parts. Default: ideal
+    /// (docs/plant.md, "Plant fidelity").
+    #[arg(long, value_enum)]
+    plant: Option<PlantArg>,
+}
+
+/// The plant fidelity on the command line.
+#[derive(Clone, Copy, ValueEnum, PartialEq, Eq)]
+pub enum PlantArg {
+    /// Measured sensors, stick-slip friction, tire lag, load transfer and combined slip.
+    Realistic,
+    /// The plant's exact state, smooth friction, instantaneous tires, static loads.
+    Ideal,
+}
+
+impl From<PlantArg> for PlantFidelity {
+    fn from(p: PlantArg) -> PlantFidelity {
+        match p {
+            PlantArg::Realistic => PlantFidelity::Realistic,
+            PlantArg::Ideal => PlantFidelity::Ideal,
+        }
+    }
 }
 
 /// The tire-force model on the command line.
@@ -165,7 +194,7 @@ impl From<TireForcesArg> for TireForceModel {
 /// The column friction law on the command line.
 #[derive(Clone, Copy, ValueEnum, PartialEq, Eq)]
 pub enum FrictionArg {
-    /// Smoothed Coulomb (the default): never sticks.
+    /// Smoothed Coulomb: never sticks.
     Smooth,
     /// Karnopp stick-slip: the wheel stops where breakaway holds it.
     StickSlip,
@@ -211,7 +240,15 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             bail!("--speed-kph must be in 0..250, got {v}");
         }
     }
+    let fidelity: PlantFidelity = args.plant.map(Into::into).unwrap_or_default();
     let mut vehicle = VehicleParams::from_name_or_file(&args.vehicle)?;
+    if args.plant.is_some() {
+        vehicle = fidelity.vehicle(&vehicle);
+    }
+    let sensor_mode: SensorMode = args
+        .sensors
+        .map(Into::into)
+        .unwrap_or(fidelity.sensor_mode());
     if let Some(sigma) = args.relaxation_length_m {
         vehicle.front_relaxation_length_m = sigma;
         vehicle.rear_relaxation_length_m = sigma;
@@ -273,7 +310,10 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         vehicle,
         eps: EpsParams {
             friction: FrictionParams {
-                model: args.friction.into(),
+                model: args
+                    .friction
+                    .map(Into::into)
+                    .unwrap_or(fidelity.friction_model()),
                 ..FrictionParams::default()
             },
             ..EpsParams::default()
@@ -294,10 +334,8 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         seed: args.seed,
         log_rate_hz: args.log_rate_hz,
         sensors: match &args.plant_variation {
-            Some(variation) => {
-                variation.apply_to_sensors(&SensorConfig::for_mode(args.sensors.into()))
-            }
-            None => SensorConfig::for_mode(args.sensors.into()),
+            Some(variation) => variation.apply_to_sensors(&SensorConfig::for_mode(sensor_mode)),
+            None => SensorConfig::for_mode(sensor_mode),
         },
     };
     if args.controller != ControllerArg::Personalized
