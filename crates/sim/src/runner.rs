@@ -63,6 +63,14 @@ pub fn driver_context(vehicle: &VehicleParams) -> DriverContext {
         steering_ratio: vehicle.steering_ratio,
         understeer_gradient_rad_per_mps2: vehicle.understeer_gradient_rad_per_mps2(),
         vehicle_width_m: vehicle.width_m,
+        path_lag: crate::driver::context::PathLag::single_track(
+            vehicle.mass_kg,
+            vehicle.cg_to_front_axle_m,
+            vehicle.cg_to_rear_axle_m,
+            vehicle.front_cornering_stiffness_n_per_rad,
+            vehicle.rear_cornering_stiffness_n_per_rad,
+            vehicle.yaw_inertia_kg_m2,
+        ),
         step_s: STEP_S,
     }
 }

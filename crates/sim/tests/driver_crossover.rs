@@ -9,7 +9,7 @@
 
 use steerfeel_core::Style;
 use steerfeel_sim::controller::BaselineController;
-use steerfeel_sim::driver::{ArmModel, StyleParams};
+use steerfeel_sim::driver::{ArmModel, PathFollowerConfig, StyleParams};
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::identification::{identify_driver_loop, LoopIdentificationSpec};
 use steerfeel_sim::plant::PlantConfig;
@@ -24,24 +24,36 @@ fn plant() -> PlantConfig {
 }
 
 fn check(arm: ArmModel) {
+    check_with(PathFollowerConfig {
+        arm,
+        ..PathFollowerConfig::default()
+    });
+}
+
+fn check_with(driver: PathFollowerConfig) {
+    let arm = driver.arm;
     let mut missed = Vec::new();
     for style in [Style::Normal, Style::Aggressive, Style::Conservative] {
         for kph in [60.0, 100.0] {
-            let spec = LoopIdentificationSpec::standard(
-                plant(),
-                StyleParams::typical(style),
-                arm,
-                kph / 3.6,
-            );
+            let spec = LoopIdentificationSpec {
+                driver,
+                ..LoopIdentificationSpec::standard(
+                    plant(),
+                    StyleParams::typical(style),
+                    arm,
+                    kph / 3.6,
+                )
+            };
             let id = identify_driver_loop(&spec, &mut BaselineController::default())
                 .unwrap_or_else(|e| panic!("{arm:?} {style:?} {kph} km/h: {e}"));
             let f = id.fit;
             eprintln!(
-                "{arm:?} {style:?} {kph} km/h: w_c {:.2} rad/s, tau_e {:.3} s, PM {:.1} deg, offset {:.2} m",
+                "{arm:?} {style:?} {kph} km/h: w_c {:.2} rad/s, tau_e {:.3} s, PM {:.1} deg, offset {:.2} m, peak steering rate {:.1} deg/s",
                 f.crossover_radps,
                 f.effective_delay_s,
                 f.phase_margin_rad.to_degrees(),
-                id.max_lateral_offset_m
+                id.max_lateral_offset_m,
+                id.max_steering_rate_radps.to_degrees()
             );
             // Small forcing: the car stays in its lane, the loop stays linear.
             assert!(id.max_lateral_offset_m < 0.5, "{style:?} {kph}: {id:?}");
@@ -71,4 +83,27 @@ fn impedance_arm_driver_matches_the_crossover_model() {
 #[ignore = "issue 9 bar missed: servo arm tau_e 0.27-0.64 s, w_c 1.87-3.11 rad/s (docs/driver.md)"]
 fn servo_arm_driver_matches_the_crossover_model() {
     check(ArmModel::Servo);
+}
+
+// With McRuer's lead equalization (`PathFollowerConfig::lead`, off by default because the
+// normal driver's snow lane change then misses its settling bar; docs/driver.md) the servo-arm
+// driver of every style is inside the bar at both speeds.
+#[test]
+fn servo_arm_driver_with_lead_matches_the_crossover_model() {
+    check_with(PathFollowerConfig {
+        arm: ArmModel::Servo,
+        lead: true,
+        ..PathFollowerConfig::default()
+    });
+}
+
+// Bar missed with the lead as well: w_c 1.28-2.44 rad/s, tau_e 0.37-0.75 s (docs/driver.md).
+#[test]
+#[ignore = "issue 9 bar missed: impedance arm with lead w_c 1.28-2.44 rad/s, tau_e 0.37-0.75 s"]
+fn impedance_arm_driver_with_lead_matches_the_crossover_model() {
+    check_with(PathFollowerConfig {
+        arm: ArmModel::Impedance,
+        lead: true,
+        ..PathFollowerConfig::default()
+    });
 }

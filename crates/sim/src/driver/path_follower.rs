@@ -131,6 +131,35 @@ pub struct PathFollowerConfig {
     /// feedforward reads the path this far ahead, covering the delay and lags of the driver,
     /// steering and vehicle.
     pub anticipation_share: f64,
+    /// Lead equalization `(T_L s + 1) / (T_I s + 1)` on the visual feedback (near and far
+    /// point, heading), McRuer's adaptation: on or off.
+    pub lead: bool,
+    /// Lag of the steering system behind the commanded angle that the lead also cancels (servo
+    /// arm, column and EPS: the phase of steering-wheel angle over command at 2.7 rad/s, less
+    /// the neuromuscular lag, measured by the identification).
+    pub lead_steering_lag_s: f64,
+    /// `T_L = lead_scale (T_path(v) + lead_steering_lag_s) / g^lead_gain_exponent`, with
+    /// `T_path` the car's path lag ([`crate::driver::context::PathLag`]) and `g` the style's
+    /// steering gain. Fitted (see `docs/driver.md`).
+    pub lead_scale: f64,
+    /// See `lead_scale`: a driver steering with a lower gain crosses over lower, where more of
+    /// the position loop's lag remains, and leads more. Fitted.
+    pub lead_gain_exponent: f64,
+    /// Lag time constant `T_I` of the equalization: the lead's high-frequency gain is
+    /// `T_L / T_I`, and too much of it closes an unstable loop on heading rate.
+    pub lead_lag_s: f64,
+}
+
+/// One step of the lead equalization `(T_L s + 1) / (T_I s + 1)` on `x`: with `state` the
+/// input through `1 / (T_I s + 1)`, the output is `state + T_L d(state)/dt`. Off (`x` itself)
+/// when `T_L` is 0.
+fn lead_step(state: &mut f64, x: f64, dt_s: f64, lead_s: f64, lag_s: f64) -> f64 {
+    if lead_s <= 0.0 {
+        return x;
+    }
+    let t_i = lag_s.max(1e-3);
+    *state += (1.0 - (-dt_s / t_i).exp()) * (x - *state);
+    *state + lead_s * (x - *state) / t_i
 }
 
 /// Anticipation time for a preview time.
@@ -165,6 +194,11 @@ impl Default for PathFollowerConfig {
             slip_perception_lag_s: 0.1,
             perception_period_s: 0.01,
             anticipation_share: 0.5,
+            lead: false,
+            lead_steering_lag_s: 0.045,
+            lead_scale: 1.55,
+            lead_gain_exponent: 2.5,
+            lead_lag_s: 0.08,
         }
     }
 }
@@ -253,6 +287,8 @@ pub struct PathFollower {
     /// `((station, speed), target speed, acceleration demand)` for the last percept seen.
     speed_choice: ((f64, f64), f64, f64),
     integral_rad: f64,
+    /// State of the lead equalization: the visual feedback through `1 / (T_I s + 1)`.
+    lead_state_rad: f64,
     /// First stage of the neuromuscular lag.
     activation_rad: f64,
     commanded_rad: f64,
@@ -305,6 +341,7 @@ impl PathFollower {
             piece: 0,
             speed_choice: ((f64::NAN, f64::NAN), 0.0, 0.0),
             integral_rad: 0.0,
+            lead_state_rad: 0.0,
             activation_rad: 0.0,
             commanded_rad: 0.0,
             felt_torque_nm: 0.0,
@@ -464,11 +501,18 @@ impl Driver for PathFollower {
             * (c.yaw_rate_gain_speed_mps / seen.speed_mps.max(c.min_gain_speed_mps)).min(1.0);
         let damping = -g * i_s * yaw_rate_gain * wheel_per_yaw_rate * seen.yaw_rate_error_radps;
         let heading = g * i_s * c.heading_gain_per_s * wheel_per_yaw_rate * seen.heading_error_rad;
-        let proportional = anticipatory
-            + damping
-            + heading
-            + k_far * seen.far_error_rad
-            + k_near * seen.near_error_rad;
+        let visual = heading + k_far * seen.far_error_rad + k_near * seen.near_error_rad;
+        if !self.started {
+            self.lead_state_rad = visual;
+        }
+        let lead_s = if c.lead {
+            c.lead_scale * (self.ctx.path_lag.lag_s(seen.speed_mps) + c.lead_steering_lag_s)
+                / g.max(0.1).powf(c.lead_gain_exponent)
+        } else {
+            0.0
+        };
+        let visual = lead_step(&mut self.lead_state_rad, visual, dt, lead_s, c.lead_lag_s);
+        let proportional = anticipatory + damping + visual;
         if !self.started {
             // Take the wheel where it is: no jump in the intended angle at the first step.
             self.integral_rad = obs.steering_wheel_angle_rad - proportional;

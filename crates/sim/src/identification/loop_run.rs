@@ -25,8 +25,8 @@ pub struct LoopIdentificationSpec {
     pub sensors: SensorConfig,
     /// The driver's style parameters.
     pub style: StyleParams,
-    /// The driver's arm law.
-    pub arm: ArmModel,
+    /// The driver's fixed parameters (arm law, lead equalization, ...).
+    pub driver: PathFollowerConfig,
     /// Held speed.
     pub speed_mps: f64,
     /// Forcing added to the intended steering-wheel angle.
@@ -48,7 +48,10 @@ impl LoopIdentificationSpec {
             plant,
             sensors: SensorConfig::default(),
             style,
-            arm,
+            driver: PathFollowerConfig {
+                arm,
+                ..PathFollowerConfig::default()
+            },
             speed_mps,
             forcing: SumOfSines::new(40.0, &[4, 7, 11, 17, 26, 40, 61], 0.25f64.to_radians()),
             settle_s: 10.0,
@@ -67,8 +70,14 @@ pub struct LoopIdentification {
     pub response: Vec<(f64, f64)>,
     /// The crossover-model figures.
     pub fit: CrossoverFit,
+    /// `Theta / U` at each frequency, as `(re, im)`: from what enters the driver's
+    /// neuromuscular system to the steering-wheel angle (arm, column and EPS; no vehicle).
+    pub steering_response: Vec<(f64, f64)>,
     /// Largest lateral offset from the road during the measurement (the run stayed linear).
     pub max_lateral_offset_m: f64,
+    /// Largest steering-wheel rate during the measurement (forcing, remnant and the driver's
+    /// response together).
+    pub max_steering_rate_radps: f64,
 }
 
 /// Why an identification failed.
@@ -93,7 +102,9 @@ struct Logged {
     samples: usize,
     intended_rad: Vec<f64>,
     entering_rad: Vec<f64>,
+    steering_rad: Vec<f64>,
     max_offset_m: f64,
+    max_rate_radps: f64,
 }
 
 impl Driver for Logged {
@@ -104,7 +115,9 @@ impl Driver for Logged {
             self.intended_rad.push(t.intended_angle_rad);
             self.entering_rad
                 .push(t.intended_angle_rad + t.noise_rad + t.forcing_rad);
+            self.steering_rad.push(obs.steering_wheel_angle_rad);
             self.max_offset_m = self.max_offset_m.max(t.lateral_offset_m.abs());
+            self.max_rate_radps = self.max_rate_radps.max(obs.steering_wheel_rate_radps.abs());
         }
         cmd
     }
@@ -120,11 +133,7 @@ pub fn identify_driver_loop(
     let length_m = spec.speed_mps * (total_s + 5.0) + 200.0;
     let path = Path::from_segments(0.0, 0.0, 0.0, &[PathSegment::Line { length_m }], 1.0)?;
     let ctx = driver_context(&spec.plant.vehicle);
-    let config = PathFollowerConfig {
-        arm: spec.arm,
-        ..PathFollowerConfig::default()
-    };
-    let driver = PathFollower::new(path, &ctx, &spec.style, config, spec.seed)
+    let driver = PathFollower::new(path, &ctx, &spec.style, spec.driver, spec.seed)
         .with_intent_forcing(spec.forcing.clone());
     let settle_steps = (spec.settle_s / STEP_S).round() as usize;
     let measure_steps = (measure_s / STEP_S).round() as usize;
@@ -134,7 +143,9 @@ pub fn identify_driver_loop(
         samples: measure_steps,
         intended_rad: Vec::with_capacity(measure_steps),
         entering_rad: Vec::with_capacity(measure_steps),
+        steering_rad: Vec::with_capacity(measure_steps),
         max_offset_m: 0.0,
+        max_rate_radps: 0.0,
     };
     let sensors = SensorModel::new(spec.sensors, spec.seed)?;
     let plant = Plant::new(spec.plant.clone(), spec.speed_mps, 0.0);
@@ -148,21 +159,31 @@ pub fn identify_driver_loop(
         }
     }
     let frequencies_radps = spec.forcing.frequencies_radps();
-    let response: Vec<(f64, f64)> = frequencies_radps
-        .iter()
-        .map(|&w| {
-            let (ir, ii) = fourier_coefficient(&logged.intended_rad, STEP_S, w);
-            let (ur, ui) = fourier_coefficient(&logged.entering_rad, STEP_S, w);
-            // -I / U
-            let d = ur * ur + ui * ui;
-            (-(ir * ur + ii * ui) / d, -(ii * ur - ir * ui) / d)
-        })
+    // Y / U at each frequency.
+    let ratio = |y: &[f64]| -> Vec<(f64, f64)> {
+        frequencies_radps
+            .iter()
+            .map(|&w| {
+                let (yr, yi) = fourier_coefficient(y, STEP_S, w);
+                let (ur, ui) = fourier_coefficient(&logged.entering_rad, STEP_S, w);
+                let d = ur * ur + ui * ui;
+                ((yr * ur + yi * ui) / d, (yi * ur - yr * ui) / d)
+            })
+            .collect()
+    };
+    // L = -I / U
+    let response: Vec<(f64, f64)> = ratio(&logged.intended_rad)
+        .into_iter()
+        .map(|(re, im)| (-re, -im))
         .collect();
+    let steering_response = ratio(&logged.steering_rad);
     let fit = fit_crossover(&frequencies_radps, &response)?;
     Ok(LoopIdentification {
         frequencies_radps,
         response,
         fit,
+        steering_response,
         max_lateral_offset_m: logged.max_offset_m,
+        max_steering_rate_radps: logged.max_rate_radps,
     })
 }
