@@ -57,6 +57,7 @@
 //! | heading damping | 2 rad/s crossover | tuned |
 //! | yaw-rate damping | 0.6, falling as 1/v above 60 km/h | tuned; crossover adaptation (McRuer) |
 //! | anticipation | 0.5 x preview (0.45 s for a normal driver) | covers delay + lag + vehicle lag (0.3-0.4 s) |
+//! | lead equalization | off; `T_L = 1.55 (T_path(v) + 0.045 s) / g^2.5`, `T_I` 0.08 s | McRuer & Jex 1967 (lead cancels the controlled element's lag); 1.55 and 2.5 fitted to the crossover bar (`docs/driver.md`) |
 //!
 //! With these, in the real closed loop (column EPS, baseline controller), typical drivers of
 //! all three styles drive the ISO 3888-1 double lane change at 60 km/h on mu 1 without a cone
