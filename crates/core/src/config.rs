@@ -12,7 +12,7 @@ pub struct ControllerConfig {
     calibration: Calibration,
     dt_s: f64,
     pub(crate) accel_coefficient: f64,
-    pub(crate) rtc_torque_coefficient: f64,
+    pub(crate) rtc_coefficients: crate::return_to_center::ReturnToCenterCoefficients,
     pub(crate) vehicle_derivative_coefficient: f64,
     pub(crate) blend_rate_per_step: f64,
     pub(crate) transient_damping_coefficient: f64,
@@ -37,7 +37,10 @@ impl ControllerConfig {
             calibration,
             dt_s,
             accel_coefficient: lowpass_coefficient(c.hysteresis.acceleration_filter_s, dt_s),
-            rtc_torque_coefficient: lowpass_coefficient(c.return_to_center.torque_filter_s, dt_s),
+            rtc_coefficients: crate::return_to_center::ReturnToCenterCoefficients {
+                torque: lowpass_coefficient(c.return_to_center.torque_filter_s, dt_s),
+                activation: lowpass_coefficient(c.return_to_center.activation_smoothing_s, dt_s),
+            },
             vehicle_derivative_coefficient: lowpass_coefficient(
                 c.vehicle_loop.derivative_filter_s,
                 dt_s,

@@ -231,10 +231,10 @@ fn step_core<T: PositionTracker>(
         &mut state.rtc,
         hand,
         theta,
-        input.steering_wheel_rate_radps,
         v,
         state.reference_rad,
-        config.rtc_torque_coefficient,
+        target_angle,
+        config.rtc_coefficients,
         dt,
     );
     let wanted_reference = target_angle + rtc.activation * (rtc.desired_angle_rad - target_angle);

@@ -4,8 +4,12 @@
 //! return-to-center compensation torque. While the driver steers, or returns the wheel actively
 //! (torque toward center), it is off.
 //!
-//! Switching is smooth: an activation `s` in [0, 1] ramps in `engage_time_s` and out in
-//! `disengage_time_s`, and the position reference is `theta_map + s (theta_rtc - theta_map)`. The
+//! Switching is smooth: a ramp `p` in [0, 1] runs up in `engage_time_s` and down in
+//! `disengage_time_s`, the activation `s` is `p` low-passed over `activation_smoothing_s`, and the
+//! position reference is `theta_map + s (theta_rtc - theta_map)`. The low-pass makes `ds/dt`
+//! continuous: a ramp that starts or turns around changes the reference's *rate* by
+//! `(1/T) (theta_rtc - theta_map)` in one step otherwise, which the position loop's derivative turns
+//! into a torque step (`crates/core/README.md`, the on-center limit cycle). The
 //! desired position starts from wherever the reference is when the function engages, so engaging
 //! never moves the reference in a step either. The decision uses the torsion-bar torque low-passed
 //! over `torque_filter_s`; the torque is the estimated *hand* torque, so what only accelerates the
@@ -36,9 +40,6 @@ pub struct ReturnToCenterCalibration {
     /// How long the release condition must hold before the function engages, s (a torque that
     /// only passes through zero while the driver steers does not engage it).
     pub release_delay_s: f64,
-    /// |steering-wheel rate| below which a released wheel counts as held still, rad/s; then the
-    /// function engages without the delay.
-    pub hold_rate_radps: f64,
     /// |torsion-bar torque| above which the driver counts as steering, Nm.
     pub steer_torque_nm: f64,
     /// Torque toward center above which the driver counts as returning actively, Nm.
@@ -49,6 +50,8 @@ pub struct ReturnToCenterCalibration {
     pub engage_time_s: f64,
     /// Ramp time of the activation from 1 to 0, s.
     pub disengage_time_s: f64,
+    /// Time constant of the low-pass between the ramp and the activation, s.
+    pub activation_smoothing_s: f64,
 }
 
 impl Default for ReturnToCenterCalibration {
@@ -61,12 +64,14 @@ impl Default for ReturnToCenterCalibration {
             min_return_rate_radps: [0.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1],
             release_torque_nm: 0.4,
             release_delay_s: 0.2,
-            hold_rate_radps: 0.15,
             steer_torque_nm: 0.8,
             active_return_torque_nm: 0.4,
             torque_filter_s: 0.02,
             engage_time_s: 0.3,
             disengage_time_s: 0.3,
+            // Assumed: a third of the ramp time, which bounds the activation's second derivative
+            // at 2 / (0.3 s * 0.1 s) = 67 1/s^2.
+            activation_smoothing_s: 0.1,
         }
     }
 }
@@ -79,14 +84,15 @@ impl ReturnToCenterCalibration {
             breakpoints: speed_breakpoints_mps;
             non_negative: return_gain_per_s, max_return_rate_radps, min_return_rate_radps;
             positive: release_torque_nm;
-            non_negative: release_delay_s, hold_rate_radps;
+            non_negative: release_delay_s;
             positive: steer_torque_nm;
         );
         if self.steer_torque_nm < self.release_torque_nm {
             return Err(f.out_of_range("steer_torque_nm"));
         }
         check_fields!(f, self,
-            positive: active_return_torque_nm, torque_filter_s, engage_time_s, disengage_time_s;
+            positive: active_return_torque_nm, torque_filter_s, engage_time_s, disengage_time_s,
+                activation_smoothing_s;
         );
         Ok(())
     }
@@ -97,7 +103,9 @@ impl ReturnToCenterCalibration {
 pub struct ReturnToCenterState {
     /// Low-passed torsion-bar torque, Nm.
     pub torque_filtered_nm: f64,
-    /// Activation 0..1.
+    /// The linear ramp 0..1 the activation follows.
+    pub ramp: f64,
+    /// Activation 0..1: the ramp low-passed.
     pub activation: f64,
     /// Whether the decision logic currently wants the function on (hysteresis between the torque
     /// thresholds).
@@ -134,21 +142,35 @@ pub fn target_return_rate(cal: &ReturnToCenterCalibration, angle_rad: f64, speed
     -libm::copysign((k * a).clamp(w_min, w_max), angle_rad)
 }
 
+/// Below this, `s |theta_rtc - theta_map|`, rad, the low-passed activation snaps to zero, so the
+/// function ends exactly: a reference step this small is far below any angle sensor's resolution.
+const ACTIVATION_SNAP_RAD: f64 = 1e-7;
+
+/// Low-pass coefficients of one step (from [`crate::filters::lowpass_coefficient`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReturnToCenterCoefficients {
+    /// Of the decision's torque filter.
+    pub torque: f64,
+    /// Of the activation's low-pass.
+    pub activation: f64,
+}
+
 /// One step. `reference_rad` is the position reference the loop used last step (where the
-/// trajectory starts when the function engages); `torque_coefficient` is the low-pass coefficient of
-/// the decision filter.
+/// trajectory starts when the function engages); `target_angle_rad` is the map's target angle
+/// (what the activation blends from).
 #[allow(clippy::too_many_arguments)]
 pub fn update(
     cal: &ReturnToCenterCalibration,
     state: &mut ReturnToCenterState,
     hand_torque_nm: f64,
     steering_wheel_angle_rad: f64,
-    steering_wheel_rate_radps: f64,
     speed_mps: f64,
     reference_rad: f64,
-    torque_coefficient: f64,
+    target_angle_rad: f64,
+    coefficients: ReturnToCenterCoefficients,
     dt_s: f64,
 ) -> ReturnToCenterOutput {
+    let torque_coefficient = coefficients.torque;
     state.torque_filtered_nm += torque_coefficient * (hand_torque_nm - state.torque_filtered_nm);
     let t = state.torque_filtered_nm;
     // Positive when the driver pushes away from center.
@@ -171,12 +193,10 @@ pub fn update(
     ) <= 0.0;
     if libm::fabs(t) > cal.steer_torque_nm || returning_actively || no_return {
         state.wanted = false;
-    } else if state.released_for_s >= cal.release_delay_s
-        || (state.released_for_s > 0.0
-            && libm::fabs(steering_wheel_rate_radps) < cal.hold_rate_radps)
-    {
-        // Released, or held still: at once; released while the wheel is moving (a torque that
-        // passes through zero as the driver steers it back): only once it has lasted.
+    } else if state.released_for_s >= cal.release_delay_s {
+        // Only once the release has lasted: a torque that passes through zero while the driver
+        // steers, however slowly (an on-center weave turns the wheel at a few deg/s), does not
+        // engage it.
         state.wanted = true;
     }
 
@@ -189,7 +209,17 @@ pub fn update(
     } else {
         -dt_s / cal.disengage_time_s
     };
-    state.activation = (state.activation + rate).clamp(0.0, 1.0);
+    state.ramp = (state.ramp + rate).clamp(0.0, 1.0);
+    if state.ramp > 0.0 {
+        state.activation += coefficients.activation * (state.ramp - state.activation);
+    } else if state.activation > 0.0 {
+        state.activation -= coefficients.activation * state.activation;
+        if state.activation * libm::fabs(state.desired_angle_rad - target_angle_rad)
+            < ACTIVATION_SNAP_RAD
+        {
+            state.activation = 0.0;
+        }
+    }
 
     let w = target_return_rate(cal, state.desired_angle_rad, speed_mps);
     let next = state.desired_angle_rad + w * dt_s;
@@ -221,6 +251,47 @@ mod tests {
     use crate::filters::lowpass_coefficient;
     use crate::Calibration;
 
+    fn coefficients(c: &ReturnToCenterCalibration, dt: f64) -> ReturnToCenterCoefficients {
+        ReturnToCenterCoefficients {
+            torque: lowpass_coefficient(c.torque_filter_s, dt),
+            activation: lowpass_coefficient(c.activation_smoothing_s, dt),
+        }
+    }
+
+    /// The activation's rate never steps: with the ramp `p` moving at most dt/T per step and
+    /// s += k (p - s), the second difference of s is k (dp - ds_prev), at most 2 k dt / T. A bare
+    /// linear ramp that turns around has a second difference of 2 dt / T, 1/k (about 100) times
+    /// more: that step in the reference's rate is what the position loop's derivative turned into
+    /// a torque step.
+    #[test]
+    fn activation_rate_is_continuous_when_the_ramp_turns_around() {
+        let c = Calibration::default().return_to_center;
+        let dt = 0.001;
+        let k = coefficients(&c, dt);
+        let mut s = ReturnToCenterState::default();
+        let mut hist = [0.0f64; 3];
+        let mut max_second_difference: f64 = 0.0;
+        let mut peak: f64 = 0.0;
+        for i in 0..3000 {
+            // Released for 0.4 s (engages at 0.2 s), then steering until 1 s, then released.
+            let t = i as f64 * dt;
+            let hand = if (0.4..1.0).contains(&t) { 2.0 } else { 0.0 };
+            let o = update(&c, &mut s, hand, 0.3, 20.0, 0.3, 0.0, k, dt);
+            hist = [hist[1], hist[2], o.activation];
+            peak = peak.max(o.activation);
+            if i >= 2 {
+                max_second_difference =
+                    max_second_difference.max((hist[2] - 2.0 * hist[1] + hist[0]).abs());
+            }
+        }
+        let t_min = c.engage_time_s.min(c.disengage_time_s);
+        assert!(peak > 0.3, "the function engaged: {peak}");
+        assert!(
+            max_second_difference <= 2.0 * k.activation * dt / t_min + 1e-15,
+            "{max_second_difference}"
+        );
+    }
+
     #[test]
     fn return_rate_is_clamped_and_points_to_center() {
         let c = Calibration::default().return_to_center;
@@ -235,16 +306,19 @@ mod tests {
     fn released_wheel_trajectory_reaches_center_without_crossing() {
         let c = Calibration::default().return_to_center;
         let dt = 0.001;
-        let k = lowpass_coefficient(c.torque_filter_s, dt);
+        let k = coefficients(&c, dt);
         let mut s = ReturnToCenterState::default();
         let theta0 = core::f64::consts::FRAC_PI_2;
         let mut out = ReturnToCenterOutput::default();
         let mut min_seen = theta0;
         for _ in 0..3000 {
-            out = update(&c, &mut s, 0.0, theta0, 0.0, 35.0 / 3.6, theta0, k, dt);
+            out = update(&c, &mut s, 0.0, theta0, 35.0 / 3.6, theta0, theta0, k, dt);
             min_seen = min_seen.min(out.desired_angle_rad);
         }
-        assert_eq!(out.activation, 1.0);
+        // The ramp is full from 0.5 s (0.2 s delay, 0.3 s ramp); 2.5 s = 25 smoothing time
+        // constants later the activation is within e^-25 of 1.
+        assert_eq!(s.ramp, 1.0);
+        assert!(1.0 - out.activation < 1e-9, "{}", out.activation);
         assert_eq!(out.desired_angle_rad, 0.0);
         assert!(min_seen >= 0.0);
     }
@@ -253,27 +327,31 @@ mod tests {
     fn steering_torque_disengages_smoothly() {
         let c = Calibration::default().return_to_center;
         let dt = 0.001;
-        let k = lowpass_coefficient(c.torque_filter_s, dt);
+        let k = coefficients(&c, dt);
         let mut s = ReturnToCenterState {
+            ramp: 1.0,
             activation: 1.0,
             wanted: true,
             ..Default::default()
         };
         let mut last = 1.0;
-        for _ in 0..400 {
-            let o = update(&c, &mut s, 2.0, 0.3, 0.0, 20.0, 0.3, k, dt);
+        // The ramp is down at 0.3 s; the low-passed activation then decays as e^(-t/0.1 s) and
+        // snaps to 0 once s * 0.3 rad < 1e-7 rad, after about 0.1 s * ln(3e6) = 1.5 s.
+        for _ in 0..2000 {
+            let o = update(&c, &mut s, 2.0, 0.3, 20.0, 0.3, 0.3, k, dt);
             assert!(last - o.activation <= dt / c.disengage_time_s + 1e-12);
             last = o.activation;
         }
         assert_eq!(last, 0.0);
         // Pushing toward center (negative torque at a positive angle) also counts as steering.
         let mut s = ReturnToCenterState {
+            ramp: 1.0,
             activation: 1.0,
             wanted: true,
             ..Default::default()
         };
         for _ in 0..200 {
-            update(&c, &mut s, -0.6, 0.3, 0.0, 20.0, 0.3, k, dt);
+            update(&c, &mut s, -0.6, 0.3, 20.0, 0.3, 0.0, k, dt);
         }
         assert!(!s.wanted);
     }
