@@ -1,0 +1,80 @@
+//! Issue 10's no-limit-cycle bars on the default plant, with the PID tracker: for every style, on dry,
+//! wet and snow, in the on-center weave at its default speed and at 60 and 130 km/h,
+//! `torque_ripple_rms_nm` <= 1.5 x the baseline's in the same conditions + 0.02 Nm, and
+//! `assist_rate_max_nm_per_s` <= 1 000 Nm/s. (The lane change misses the rate bar today; see
+//! `crates/core/README.md`.)
+
+use steerfeel_core::Style;
+use steerfeel_sim::controller::personalized::PersonalizedController;
+use steerfeel_sim::controller::{BaselineController, EpsController};
+use steerfeel_sim::driver::style_params::StyleParams;
+use steerfeel_sim::eps::EpsParams;
+use steerfeel_sim::metrics::FeltTorqueMetrics;
+use steerfeel_sim::plant::PlantConfig;
+use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
+use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
+use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
+
+fn felt(mu: f64, speed_mps: Option<f64>, controller: &mut dyn EpsController) -> FeltTorqueMetrics {
+    let vehicle = VehicleParams::paper();
+    let style = StyleParams::typical(Style::Normal);
+    let scenario = match standard_scenario(
+        ScenarioKind::OnCenter,
+        &driver_context(&vehicle),
+        &style,
+        speed_mps,
+    ) {
+        Ok(s) => s,
+        Err(e) => panic!("scenario: {e}"),
+    };
+    let spec = RunSpec {
+        scenario,
+        plant: PlantConfig {
+            vehicle,
+            eps: EpsParams::default(),
+            road: RoadSurface { mu },
+        },
+        style,
+        seed: 1,
+        // The felt-torque metrics see every 1 ms step whatever the log rate.
+        log_rate_hz: 10.0,
+        sensors: steerfeel_sim::sensors::SensorConfig::default(),
+    };
+    match run_scenario(&spec, controller) {
+        Ok(r) => match r.metrics.felt_torque {
+            Some(f) => f,
+            None => panic!("a run always carries its felt-torque metrics"),
+        },
+        Err(e) => panic!("run: {e}"),
+    }
+}
+
+#[test]
+fn on_center_has_no_limit_cycle_for_any_style_road_or_speed() {
+    let plant = PlantConfig {
+        vehicle: VehicleParams::paper(),
+        eps: EpsParams::default(),
+        road: RoadSurface { mu: 1.0 },
+    };
+    let mut failures = Vec::new();
+    for mu in [1.0, 0.5, 0.3] {
+        for speed in [None, Some(60.0 / 3.6), Some(130.0 / 3.6)] {
+            let base = felt(mu, speed, &mut BaselineController::default());
+            for style in Style::ALL {
+                let mut c = match PersonalizedController::for_plant(&plant, style) {
+                    Ok(c) => c,
+                    Err(e) => panic!("calibration: {e}"),
+                };
+                let f = felt(mu, speed, &mut c);
+                let ripple_bar = 1.5 * base.torque_ripple_rms_nm + 0.02;
+                if !(f.torque_ripple_rms_nm <= ripple_bar && f.assist_rate_max_nm_per_s <= 1000.0) {
+                    failures.push(format!(
+                        "mu {mu} speed {speed:?} {style:?}: ripple {:.4} (bar {ripple_bar:.4}), rate {:.0}",
+                        f.torque_ripple_rms_nm, f.assist_rate_max_nm_per_s
+                    ));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
