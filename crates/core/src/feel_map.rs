@@ -14,7 +14,7 @@
 use crate::error::CalibrationError;
 use crate::schedule::{SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
 use crate::single_track::GRAVITY_MPS2;
-use crate::table::interp1;
+use crate::table::Located;
 use crate::validate::{check_fields, Fields};
 use crate::Style;
 
@@ -161,11 +161,11 @@ pub struct FeelPoint {
 
 /// Interpolates a style's map at `speed_mps`.
 pub fn feel_point(speeds: &[f64], map: &FeelMapCalibration, speed_mps: f64) -> FeelPoint {
-    let v = libm::fabs(speed_mps);
+    let at = Located::new(speeds, libm::fabs(speed_mps));
     FeelPoint {
-        deadband_nm: interp1(speeds, &map.deadband_nm, v),
-        gradient_nm_per_mps2: interp1(speeds, &map.gradient_nm_per_mps2, v),
-        saturation_mps2: interp1(speeds, &map.saturation_mps2, v),
+        deadband_nm: at.interp(&map.deadband_nm),
+        gradient_nm_per_mps2: at.interp(&map.gradient_nm_per_mps2),
+        saturation_mps2: at.interp(&map.saturation_mps2),
     }
 }
 

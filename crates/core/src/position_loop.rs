@@ -26,7 +26,7 @@ use crate::error::CalibrationError;
 use crate::filters::FilteredDerivative;
 pub use crate::limiter::LimitDirection;
 use crate::schedule::{CHASSIS_POINTS, CHASSIS_SPEEDS_MPS, SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
-use crate::table::interp1;
+use crate::table::Located;
 use crate::validate::{check_fields, Fields};
 use crate::vehicle::VehicleParameters;
 
@@ -245,12 +245,11 @@ pub struct PidGains {
 
 /// The gains of `cal`'s schedule at `speed_mps`.
 pub fn scheduled_gains(cal: &PositionLoopCalibration, speed_mps: f64) -> PidGains {
-    let v = libm::fabs(speed_mps);
-    let sb = &cal.speed_breakpoints_mps;
+    let at = Located::new(&cal.speed_breakpoints_mps, libm::fabs(speed_mps));
     PidGains {
-        kp: interp1(sb, &cal.kp, v),
-        ki_per_s: interp1(sb, &cal.ki_per_s, v),
-        kd_s: interp1(sb, &cal.kd_s, v),
+        kp: at.interp(&cal.kp),
+        ki_per_s: at.interp(&cal.ki_per_s),
+        kd_s: at.interp(&cal.kd_s),
     }
 }
 
@@ -312,11 +311,10 @@ impl PositionTracker for PidTracker {
 
 /// Hold stiffness k_hold(v), Nm/rad, and its saturation T_max(v), Nm.
 pub fn hold_parameters(cal: &PositionLoopCalibration, speed_mps: f64) -> (f64, f64) {
-    let v = libm::fabs(speed_mps);
-    let hb = &cal.hold_speed_breakpoints_mps;
+    let at = Located::new(&cal.hold_speed_breakpoints_mps, libm::fabs(speed_mps));
     (
-        interp1(hb, &cal.hold_stiffness_nm_per_rad, v),
-        interp1(hb, &cal.hold_torque_max_nm, v),
+        at.interp(&cal.hold_stiffness_nm_per_rad),
+        at.interp(&cal.hold_torque_max_nm),
     )
 }
 

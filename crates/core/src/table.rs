@@ -35,6 +35,40 @@ pub fn interp1(breakpoints: &[f64], values: &[f64], x: f64) -> f64 {
     values[i] + t * (values[i + 1] - values[i])
 }
 
+/// A point located once in a breakpoint table, to interpolate several value tables that share
+/// those breakpoints with one search (the speed schedules of one section).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Located {
+    index: usize,
+    fraction: f64,
+    breakpoints: usize,
+}
+
+impl Located {
+    /// Locates `x` in `breakpoints` (clamped at both ends, as [`interp1`]).
+    pub fn new(breakpoints: &[f64], x: f64) -> Self {
+        let (index, fraction) = locate(breakpoints, x);
+        Self {
+            index,
+            fraction,
+            breakpoints: breakpoints.len(),
+        }
+    }
+
+    /// `interp1(breakpoints, values, x)` for the breakpoints and `x` this point was located with,
+    /// bit for bit.
+    pub fn interp(&self, values: &[f64]) -> f64 {
+        if values.is_empty() {
+            return 0.0;
+        }
+        if values.len() == 1 || self.breakpoints != values.len() {
+            return values[0];
+        }
+        let i = self.index;
+        values[i] + self.fraction * (values[i + 1] - values[i])
+    }
+}
+
 /// Bilinear interpolation of `values[row][col]`, rows over `row_breakpoints`, columns over
 /// `col_breakpoints`, clamped at the edges.
 pub fn interp2<const R: usize, const C: usize>(
@@ -81,6 +115,31 @@ pub fn smoothstep(a: f64, b: f64, x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// One search for several tables gives interp1's result bit for bit, at and between the
+    /// breakpoints, outside them, for NaN, and for a table whose length does not match.
+    #[test]
+    fn located_point_interpolates_exactly_like_interp1() {
+        let x = crate::schedule::SCHEDULE_SPEEDS_MPS;
+        let y = [0.0, 1.5, 1.8, 2.0, 2.0, 2.7, 3.1, -4.0];
+        let short = [7.0, 8.0];
+        let mut v = -3.0;
+        while v < 60.0 {
+            let at = Located::new(&x, v);
+            assert_eq!(at.interp(&y).to_bits(), interp1(&x, &y, v).to_bits(), "{v}");
+            assert_eq!(at.interp(&short), interp1(&x, &short, v), "{v}");
+            v += 0.173;
+        }
+        for v in x
+            .iter()
+            .copied()
+            .chain([f64::NAN, f64::INFINITY, f64::NEG_INFINITY])
+        {
+            let at = Located::new(&x, v);
+            assert_eq!(at.interp(&y).to_bits(), interp1(&x, &y, v).to_bits(), "{v}");
+        }
+        assert_eq!(Located::new(&x, 1.0).interp(&[]), 0.0);
+    }
 
     #[test]
     fn interp1_hits_breakpoints_midpoints_and_clamps() {
