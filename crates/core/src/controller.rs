@@ -231,6 +231,7 @@ fn step_core<T: PositionTracker>(
         &mut state.rtc,
         hand,
         theta,
+        hyst.acceleration_radps2,
         v,
         state.reference_rad,
         target_angle,

@@ -19,7 +19,7 @@
 
 use crate::error::CalibrationError;
 use crate::schedule::{SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
-use crate::table::interp1;
+use crate::table::Located;
 use crate::validate::{check_fields, Fields};
 
 /// Return-to-center (paper §3.1, Fig. 4).
@@ -40,6 +40,10 @@ pub struct ReturnToCenterCalibration {
     /// How long the release condition must hold before the function engages, s (a torque that
     /// only passes through zero while the driver steers does not engage it).
     pub release_delay_s: f64,
+    /// Steering-wheel acceleration toward center, rad/s^2, above which a released wheel counts as
+    /// let go (driven back by the aligning torque through the column, not held): then the function
+    /// engages without the delay.
+    pub let_go_accel_radps2: f64,
     /// |torsion-bar torque| above which the driver counts as steering, Nm.
     pub steer_torque_nm: f64,
     /// Torque toward center above which the driver counts as returning actively, Nm.
@@ -64,6 +68,9 @@ impl Default for ReturnToCenterCalibration {
             min_return_rate_radps: [0.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1],
             release_torque_nm: 0.4,
             release_delay_s: 0.2,
+            // Between the ~130 rad/s^2 of a wheel let go at 20 deg, 100 km/h and the 20-40 rad/s^2
+            // a light-handed path follower reaches in the lane change (crates/core/README.md).
+            let_go_accel_radps2: 40.0,
             steer_torque_nm: 0.8,
             active_return_torque_nm: 0.4,
             torque_filter_s: 0.02,
@@ -85,6 +92,7 @@ impl ReturnToCenterCalibration {
             non_negative: return_gain_per_s, max_return_rate_radps, min_return_rate_radps;
             positive: release_torque_nm;
             non_negative: release_delay_s;
+            positive: let_go_accel_radps2;
             positive: steer_torque_nm;
         );
         if self.steer_torque_nm < self.release_torque_nm {
@@ -130,11 +138,19 @@ pub struct ReturnToCenterOutput {
 /// Target return velocity at `angle_rad` and `speed_mps`, rad/s: `-sign(angle) clamp(k |angle|,
 /// w_min, w_max)`, and zero on center.
 pub fn target_return_rate(cal: &ReturnToCenterCalibration, angle_rad: f64, speed_mps: f64) -> f64 {
-    let v = libm::fabs(speed_mps);
-    let sb = &cal.speed_breakpoints_mps;
-    let k = interp1(sb, &cal.return_gain_per_s, v);
-    let w_max = interp1(sb, &cal.max_return_rate_radps, v);
-    let w_min = interp1(sb, &cal.min_return_rate_radps, v).min(w_max);
+    let at = Located::new(&cal.speed_breakpoints_mps, libm::fabs(speed_mps));
+    return_rate_at(cal, angle_rad, &at, at.interp(&cal.max_return_rate_radps))
+}
+
+/// [`target_return_rate`] with the speed already located and `w_max` looked up.
+fn return_rate_at(
+    cal: &ReturnToCenterCalibration,
+    angle_rad: f64,
+    at: &Located,
+    w_max: f64,
+) -> f64 {
+    let k = at.interp(&cal.return_gain_per_s);
+    let w_min = at.interp(&cal.min_return_rate_radps).min(w_max);
     let a = libm::fabs(angle_rad);
     if a == 0.0 {
         return 0.0;
@@ -164,6 +180,7 @@ pub fn update(
     state: &mut ReturnToCenterState,
     hand_torque_nm: f64,
     steering_wheel_angle_rad: f64,
+    steering_wheel_accel_radps2: f64,
     speed_mps: f64,
     reference_rad: f64,
     target_angle_rad: f64,
@@ -180,24 +197,38 @@ pub fn update(
         -t
     };
     let returning_actively = outward < -cal.active_return_torque_nm;
+    let outward_accel = if steering_wheel_angle_rad >= 0.0 {
+        steering_wheel_accel_radps2
+    } else {
+        -steering_wheel_accel_radps2
+    };
+    let let_go = outward_accel < -cal.let_go_accel_radps2;
     if libm::fabs(t) < cal.release_torque_nm && !returning_actively {
         state.released_for_s = (state.released_for_s + dt_s).min(1.0e3);
     } else {
         state.released_for_s = 0.0;
     }
     // Where the calibration asks for no return (standstill), there is nothing to engage.
-    let no_return = interp1(
-        &cal.speed_breakpoints_mps,
-        &cal.max_return_rate_radps,
-        libm::fabs(speed_mps),
-    ) <= 0.0;
+    let at = Located::new(&cal.speed_breakpoints_mps, libm::fabs(speed_mps));
+    let w_max = at.interp(&cal.max_return_rate_radps);
+    let no_return = w_max <= 0.0;
     if libm::fabs(t) > cal.steer_torque_nm || returning_actively || no_return {
         state.wanted = false;
     } else if state.released_for_s >= cal.release_delay_s {
-        // Only once the release has lasted: a torque that passes through zero while the driver
+        // Once the release has lasted: a torque that passes through zero while the driver
         // steers, however slowly (an on-center weave turns the wheel at a few deg/s), does not
         // engage it.
         state.wanted = true;
+    } else if state.released_for_s > 0.0 && let_go {
+        // Let go: no hand torque, and the column accelerates the wheel back toward center (a held
+        // wheel at a weave's zero crossing accelerates at well under 1 rad/s^2). Engage at once;
+        // from off, the ramp jumps to full and the activation rises as 1 - e^(-t / smoothing).
+        // Its rate steps only here, where the desired position still equals the reference, so
+        // the reference's rate does not step (it is s' (theta_rtc - theta_map)).
+        state.wanted = true;
+        if state.activation <= 0.0 {
+            state.ramp = 1.0;
+        }
     }
 
     if state.activation <= 0.0 {
@@ -221,7 +252,7 @@ pub fn update(
         }
     }
 
-    let w = target_return_rate(cal, state.desired_angle_rad, speed_mps);
+    let w = return_rate_at(cal, state.desired_angle_rad, &at, w_max);
     let next = state.desired_angle_rad + w * dt_s;
     // Arrive at center, never cross it.
     let next = if next * state.desired_angle_rad < 0.0 {
@@ -276,7 +307,7 @@ mod tests {
             // Released for 0.4 s (engages at 0.2 s), then steering until 1 s, then released.
             let t = i as f64 * dt;
             let hand = if (0.4..1.0).contains(&t) { 2.0 } else { 0.0 };
-            let o = update(&c, &mut s, hand, 0.3, 20.0, 0.3, 0.0, k, dt);
+            let o = update(&c, &mut s, hand, 0.3, 0.0, 20.0, 0.3, 0.0, k, dt);
             hist = [hist[1], hist[2], o.activation];
             peak = peak.max(o.activation);
             if i >= 2 {
@@ -290,6 +321,61 @@ mod tests {
             max_second_difference <= 2.0 * k.activation * dt / t_min + 1e-15,
             "{max_second_difference}"
         );
+    }
+
+    /// A wheel let go (no hand torque, the column accelerating it back toward center) engages on
+    /// the first step; a wheel held through a weave's zero crossing (no hand torque, moving
+    /// slowly, accelerating at well under 1 rad/s^2) does not, on either side of center, until the
+    /// release has lasted `release_delay_s`; and a wheel accelerating *away* from center is no
+    /// let-go either.
+    #[test]
+    fn let_go_engages_at_once_and_a_held_zero_crossing_does_not() {
+        let c = Calibration::default().return_to_center;
+        let dt = 0.001;
+        let k = coefficients(&c, dt);
+        let v = 100.0 / 3.6;
+        let a_let_go = 2.0 * c.let_go_accel_radps2;
+        for (angle, accel, engages_at_once) in [
+            (0.3, -a_let_go, true),
+            (-0.3, a_let_go, true),
+            (0.3, a_let_go, false),
+            (0.05, -0.5, false),
+            (-0.05, 0.5, false),
+        ] {
+            let mut s = ReturnToCenterState::default();
+            let o = update(&c, &mut s, 0.0, angle, accel, v, angle, angle, k, dt);
+            assert_eq!(s.wanted, engages_at_once, "{angle} {accel}");
+            assert_eq!(o.activation > 0.0, engages_at_once, "{angle} {accel}");
+            // Held (not let go) through the delay: engaged only once it has lasted.
+            let mut s = ReturnToCenterState::default();
+            let steps = (c.release_delay_s / dt).round() as usize;
+            for i in 1..=steps + 2 {
+                update(&c, &mut s, 0.0, angle, 0.0, v, angle, angle, k, dt);
+                if i + 1 < steps {
+                    assert!(!s.wanted, "{angle}: engaged after {i} steps");
+                }
+            }
+            assert!(s.wanted, "{angle}: never engaged");
+        }
+    }
+
+    /// From let-go the activation rises as 1 - e^(-t / smoothing): its rate steps only on the
+    /// first step, then changes smoothly (second difference bounded as for the ramp).
+    #[test]
+    fn let_go_activation_rises_exponentially() {
+        let c = Calibration::default().return_to_center;
+        let dt = 0.001;
+        let k = coefficients(&c, dt);
+        let mut s = ReturnToCenterState::default();
+        let n = (c.activation_smoothing_s / dt).round() as usize;
+        let mut last = 0.0;
+        for i in 1..=n {
+            let o = update(&c, &mut s, 0.0, 0.3, -50.0, 20.0, 0.3, 0.3, k, dt);
+            assert!(o.activation > last, "step {i}");
+            last = o.activation;
+        }
+        let expected = 1.0 - (-1.0f64).exp();
+        assert!((last - expected).abs() < 1e-9, "{last}");
     }
 
     #[test]
@@ -312,7 +398,18 @@ mod tests {
         let mut out = ReturnToCenterOutput::default();
         let mut min_seen = theta0;
         for _ in 0..3000 {
-            out = update(&c, &mut s, 0.0, theta0, 35.0 / 3.6, theta0, theta0, k, dt);
+            out = update(
+                &c,
+                &mut s,
+                0.0,
+                theta0,
+                0.0,
+                35.0 / 3.6,
+                theta0,
+                theta0,
+                k,
+                dt,
+            );
             min_seen = min_seen.min(out.desired_angle_rad);
         }
         // The ramp is full from 0.5 s (0.2 s delay, 0.3 s ramp); 2.5 s = 25 smoothing time
@@ -338,7 +435,7 @@ mod tests {
         // The ramp is down at 0.3 s; the low-passed activation then decays as e^(-t/0.1 s) and
         // snaps to 0 once s * 0.3 rad < 1e-7 rad, after about 0.1 s * ln(3e6) = 1.5 s.
         for _ in 0..2000 {
-            let o = update(&c, &mut s, 2.0, 0.3, 20.0, 0.3, 0.3, k, dt);
+            let o = update(&c, &mut s, 2.0, 0.3, 0.0, 20.0, 0.3, 0.3, k, dt);
             assert!(last - o.activation <= dt / c.disengage_time_s + 1e-12);
             last = o.activation;
         }
@@ -351,7 +448,7 @@ mod tests {
             ..Default::default()
         };
         for _ in 0..200 {
-            update(&c, &mut s, -0.6, 0.3, 20.0, 0.3, 0.0, k, dt);
+            update(&c, &mut s, -0.6, 0.3, 0.0, 20.0, 0.3, 0.0, k, dt);
         }
         assert!(!s.wanted);
     }
