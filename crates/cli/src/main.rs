@@ -35,6 +35,9 @@ enum Command {
     Recognize(cmd::recognize::RecognizeArgs),
     /// Position-loop gains and margins over 0-140 km/h, beside Table 2.
     Tune(cmd::tune::TuneArgs),
+    /// Export the controller for other toolchains: an FMI 2.0 Co-Simulation FMU.
+    #[command(subcommand)]
+    Export(cmd::export::ExportCommand),
 }
 
 fn main() -> ExitCode {
@@ -48,6 +51,7 @@ fn main() -> ExitCode {
         Command::Train(a) => cmd::train::run(&a),
         Command::Recognize(a) => cmd::recognize::run(&a),
         Command::Tune(a) => cmd::tune::run(&a),
+        Command::Export(c) => cmd::export::run(c),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -13,6 +13,7 @@ fn every_subcommand_help_has_examples() {
         &["tune"],
         &["compare"],
         &["demo"],
+        &["export", "fmu"],
     ] {
         let o = Command::new(env!("CARGO_BIN_EXE_steerfeel"))
             .args(sub)

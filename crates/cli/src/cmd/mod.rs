@@ -2,6 +2,7 @@
 
 pub mod compare;
 pub mod demo;
+pub mod export;
 pub mod population;
 pub mod recognize;
 pub mod simulate;

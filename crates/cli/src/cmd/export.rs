@@ -1,0 +1,115 @@
+//! `steerfeel export fmu`: the controller as an FMI 2.0 Co-Simulation FMU (docs/fmu.md).
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, Subcommand};
+use std::path::{Path, PathBuf};
+use steerfeel_core::{Calibration, Style};
+use steerfeel_io::write_atomic;
+use steerfeel_sim::controller::personalized::core_vehicle_parameters;
+use steerfeel_sim::eps::EpsParams;
+use steerfeel_sim::plant::PlantConfig;
+use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
+
+use crate::args::StyleArg;
+
+const EXAMPLES: &str = "Examples:
+  steerfeel export fmu --out steerfeel_controller.fmu
+  steerfeel export fmu --out rav4.fmu --vehicle rav4-2017 --style aggressive
+  steerfeel export fmu --out tuned.fmu --calibration cal.toml";
+
+/// The environment variable that names the FMU's shared library, overriding the search beside the
+/// `steerfeel` executable.
+pub const LIBRARY_ENV: &str = "STEERFEEL_FMU_LIBRARY";
+const LIBRARY_NAME: &str = "libsteerfeel_controller.so";
+
+/// Export subcommands.
+#[derive(Subcommand)]
+pub enum ExportCommand {
+    /// Write the controller as an FMI 2.0 Co-Simulation FMU (model identifier
+    /// steerfeel_controller, linux64) with the calibration baked in.
+    #[command(after_help = EXAMPLES)]
+    Fmu(FmuArgs),
+}
+
+/// Arguments of `export fmu`.
+#[derive(Args)]
+pub struct FmuArgs {
+    /// The .fmu file to write (whole or not at all).
+    #[arg(long)]
+    out: PathBuf,
+    /// The start style (the FMU's `style` parameter can change it).
+    #[arg(long, value_enum, default_value_t = StyleArg::Normal)]
+    style: StyleArg,
+    /// A vehicle preset (paper, paper-as-printed, rav4-2017) or TOML file whose default
+    /// calibration is baked in.
+    #[arg(long, default_value = "paper", conflicts_with = "calibration")]
+    vehicle: String,
+    /// A complete calibration TOML (as `steerfeel vehicle calibration` writes) to bake in instead.
+    #[arg(long)]
+    calibration: Option<PathBuf>,
+}
+
+/// Runs an export subcommand.
+pub fn run(cmd: ExportCommand) -> Result<()> {
+    match cmd {
+        ExportCommand::Fmu(args) => fmu(&args),
+    }
+}
+
+fn load_calibration(path: &Path) -> Result<Calibration> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let cal: Calibration =
+        toml::from_str(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    cal.validate()
+        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    Ok(cal)
+}
+
+/// The FMU's shared library: `$STEERFEEL_FMU_LIBRARY`, else `libsteerfeel_controller.so` beside
+/// this executable or in its `deps/` (where cargo builds it with the `steerfeel` binary).
+fn library_path() -> Result<PathBuf> {
+    if let Some(p) = std::env::var_os(LIBRARY_ENV) {
+        return Ok(PathBuf::from(p));
+    }
+    let exe = std::env::current_exe().context("cannot locate the steerfeel executable")?;
+    let dir = exe.parent().unwrap_or(Path::new("."));
+    for candidate in [dir.join(LIBRARY_NAME), dir.join("deps").join(LIBRARY_NAME)] {
+        if candidate.is_file() {
+            return Ok(candidate);
+        }
+    }
+    bail!(
+        "cannot find {LIBRARY_NAME} beside {} (build it with `cargo build -p steerfeel-fmu`, or name it with {LIBRARY_ENV})",
+        exe.display()
+    )
+}
+
+fn fmu(args: &FmuArgs) -> Result<()> {
+    let style: Style = args.style.into();
+    let (calibration, origin) = match &args.calibration {
+        Some(path) => (load_calibration(path)?, path.display().to_string()),
+        None => {
+            let plant = PlantConfig {
+                vehicle: VehicleParams::from_name_or_file(&args.vehicle)?,
+                eps: EpsParams::default(),
+                road: RoadSurface::DRY,
+            };
+            let cal = Calibration::for_vehicle(&core_vehicle_parameters(&plant));
+            (cal, format!("default for vehicle `{}`", plant.vehicle.name))
+        }
+    };
+    let library = library_path()?;
+    let bytes =
+        std::fs::read(&library).with_context(|| format!("cannot read {}", library.display()))?;
+    let fmu = steerfeel_controller::export::build_fmu(&bytes, &calibration, style)
+        .map_err(|e| anyhow::anyhow!("{origin}: {e}"))?;
+    write_atomic(&args.out, &fmu)?;
+    eprintln!(
+        "wrote {} ({} bytes): style {}, calibration {origin}",
+        args.out.display(),
+        fmu.len(),
+        style.name()
+    );
+    Ok(())
+}
