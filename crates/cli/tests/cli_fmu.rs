@@ -2,7 +2,8 @@
 //! for every style; FMPy's co-simulation replay of a native 1 kHz run's `ecu_` columns gives the
 //! run's `assist_command_nm` to 1e-9 Nm (on-center and lane change, each style); 5 ms
 //! communication steps hold the inputs; NaN inputs fault with a finite, ramp-limited command;
-//! instances coexist and reset; a bad calibration is refused by name with no file left.
+//! instances coexist and reset; calibration parameters take effect and bad ones are refused by
+//! name; a bad calibration file is refused by name with no file left.
 
 mod common;
 
@@ -305,6 +306,62 @@ fn five_ms_steps_hold_inputs_nan_faults_ramp_and_instances_reset() {
         "twins differ by {} Nm (peak {})",
         twins[0],
         twins[1]
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn calibration_parameters_take_effect_and_bad_values_are_refused_by_name() {
+    let Some(py) = python("calibration_parameters_take_effect_and_bad_values_are_refused_by_name")
+    else {
+        return;
+    };
+    let dir = tmp_dir("fmu-param");
+    let fmu = export(&dir, "normal", &[]);
+    let run = native_run(&dir, "dlc", "normal");
+    let inputs = dir.join("inputs.csv");
+    write_inputs(&inputs, &run.iter().map(|(i, _)| *i).collect::<Vec<_>>());
+    let peak = |text: &str| {
+        parse_replay(text)
+            .iter()
+            .map(|r| r.0.abs())
+            .fold(0.0, f64::max)
+    };
+    let native_peak = run.iter().map(|(_, c)| c.abs()).fold(0.0, f64::max);
+    assert!(native_peak > 2.0, "native peak {native_peak} Nm");
+    let capped = run_driver(
+        &py,
+        &[
+            "param",
+            path_str(&fmu),
+            path_str(&inputs),
+            "limits.max_assist_nm",
+            "2",
+        ],
+    );
+    let capped_peak = peak(&capped);
+    assert!(
+        capped_peak <= 2.0 + 1e-12 && capped_peak > 1.9,
+        "limits.max_assist_nm = 2 caps the command: peak {capped_peak} Nm"
+    );
+    // A value the calibration refuses: fmi2ExitInitializationMode fails and the log names it.
+    let o = Command::new(&py)
+        .arg(driver())
+        .args([
+            "param",
+            path_str(&fmu),
+            path_str(&inputs),
+            "feel.blend_time_s",
+            "0",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(text.lines().any(|l| l.starts_with("E ")), "refused: {text}");
+    assert!(
+        text.contains("feel.blend_time_s"),
+        "the log names the field: {text}"
     );
     std::fs::remove_dir_all(&dir).ok();
 }

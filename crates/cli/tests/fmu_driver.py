@@ -5,6 +5,9 @@
         order of the FMU's inputs) sets the inputs, calls fmi2DoStep(k h, h) with h = STEP_MS ms and
         prints `R assist_command_nm status fault_input` per step (repr: exact round trip; lines
         without the `R` are the FMU's log).
+    fmu_driver.py param FMU INPUTS.csv NAME VALUE
+        As replay with 1 ms steps, with the Real parameter NAME set to VALUE before initialization;
+        prints `E <exception>` instead when the FMU refuses it.
     fmu_driver.py twins FMU INPUTS.csv
         Two instances in one process: A runs the inputs, is reset and runs them again interleaved
         step by step with B; prints the largest difference between the three runs' commands.
@@ -60,9 +63,25 @@ def main():
     md, vr, unzipdir = open_fmu(path)
     ins = [vr[n] for n in INPUTS]
     rows = rows_of(inputs)
-    if mode == "replay":
-        h = int(sys.argv[4]) * 1e-3
-        s = instance(md, unzipdir, "replay")
+    if mode in ("replay", "param"):
+        h = int(sys.argv[4]) * 1e-3 if mode == "replay" else 1e-3
+        if mode == "replay":
+            s = instance(md, unzipdir, "replay")
+        else:
+            s = FMU2Slave(
+                guid=md.guid,
+                unzipDirectory=unzipdir,
+                modelIdentifier=md.coSimulation.modelIdentifier,
+                instanceName="param",
+            )
+            s.instantiate()
+            s.setReal([vr[sys.argv[4]]], [float(sys.argv[5])])
+            try:
+                start(s)
+            except Exception as e:  # FMPy raises on fmi2Error
+                print(f"E {e}")
+                s.freeInstance()
+                return
         out = []
         for k, row in enumerate(rows):
             s.setReal(ins, row)
