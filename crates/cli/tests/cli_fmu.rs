@@ -199,26 +199,30 @@ fn fmpy_replays_native_runs_to_1e_9_nm_for_every_style() {
             let run = native_run(&dir, scenario, style);
             let inputs = dir.join("inputs.csv");
             write_inputs(&inputs, &run.iter().map(|(i, _)| *i).collect::<Vec<_>>());
-            let fmu_out = parse_replay(&run_driver(
-                &py,
-                &["replay", path_str(&fmu), path_str(&inputs), "1"],
-            ));
-            assert_eq!(fmu_out.len(), run.len());
-            let worst = run
-                .iter()
-                .zip(&fmu_out)
-                .map(|((_, native), (a, _, _))| (native - a).abs())
-                .fold(0.0, f64::max);
-            let peak = run.iter().map(|(_, c)| c.abs()).fold(0.0, f64::max);
-            eprintln!(
-                "{scenario} {style}: {} steps, peak {peak:.3} Nm, FMU vs native {worst:e} Nm",
-                run.len()
-            );
-            assert!(peak > 0.5, "{scenario} {style}: the run assisted");
-            assert!(
-                worst <= 1e-9,
-                "{scenario} {style}: FMU off the native command by {worst} Nm"
-            );
+            // Step by step through FMPy's FMI 2.0 API, and through FMPy's own master.
+            for mode in ["replay", "simulate"] {
+                let mut args = vec![mode, path_str(&fmu), path_str(&inputs)];
+                if mode == "replay" {
+                    args.push("1");
+                }
+                let fmu_out = parse_replay(&run_driver(&py, &args));
+                assert_eq!(fmu_out.len(), run.len(), "{mode}");
+                let worst = run
+                    .iter()
+                    .zip(&fmu_out)
+                    .map(|((_, native), (a, _, _))| (native - a).abs())
+                    .fold(0.0, f64::max);
+                let peak = run.iter().map(|(_, c)| c.abs()).fold(0.0, f64::max);
+                eprintln!(
+                    "{mode} {scenario} {style}: {} steps, peak {peak:.3} Nm, FMU vs native {worst:e} Nm",
+                    run.len()
+                );
+                assert!(peak > 0.5, "{scenario} {style}: the run assisted");
+                assert!(
+                    worst <= 1e-9,
+                    "{mode} {scenario} {style}: FMU off the native command by {worst} Nm"
+                );
+            }
         }
     }
     std::fs::remove_dir_all(&dir).ok();

@@ -5,6 +5,10 @@
         order of the FMU's inputs) sets the inputs, calls fmi2DoStep(k h, h) with h = STEP_MS ms and
         prints `R assist_command_nm status fault_input` per step (repr: exact round trip; lines
         without the `R` are the FMU's log).
+    fmu_driver.py simulate FMU INPUTS.csv
+        The same replay through `fmpy.simulate_fmu`, FMPy's own co-simulation master: INPUTS.csv
+        becomes its input table (row k at t = k ms), 1 ms communication steps, and the result's
+        rows after t = 0 are printed as `R assist_command_nm status fault_input`.
     fmu_driver.py param FMU INPUTS.csv NAME VALUE
         As replay with 1 ms steps, with the Real parameter NAME set to VALUE before initialization;
         prints `E <exception>` instead when the FMU refuses it.
@@ -15,7 +19,8 @@
 import csv
 import sys
 
-from fmpy import extract, read_model_description
+import numpy as np
+from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 
 INPUTS = [
@@ -91,6 +96,27 @@ def main():
             out.append(f"R {a!r} {st} {fi}")
         s.terminate()
         s.freeInstance()
+        print("\n".join(out))
+    elif mode == "simulate":
+        h = 1e-3
+        table = np.array(
+            [(k * h, *row) for k, row in enumerate(rows)],
+            dtype=[("time", np.float64)] + [(n, np.float64) for n in INPUTS],
+        )
+        result = simulate_fmu(
+            path,
+            start_time=0.0,
+            stop_time=len(rows) * h,
+            step_size=h,
+            output_interval=h,
+            input=table,
+            output=["assist_command_nm", "status", "fault_input"],
+        )
+        # Row 0 is the state after initialization; row k + 1 follows the step from t = k ms.
+        out = [
+            f"R {float(r['assist_command_nm'])!r} {int(r['status'])} {int(r['fault_input'])}"
+            for r in result[1 : len(rows) + 1]
+        ]
         print("\n".join(out))
     elif mode == "twins":
         h = 1e-3
