@@ -34,6 +34,8 @@ pub struct Calibration {
     pub vehicle: VehicleCalibration,
     /// Intensity definition.
     pub intensity: IntensityCalibration,
+    /// Estimates of the measured signals.
+    pub estimate: crate::estimate::EstimateCalibration,
     /// Simulated hysteresis.
     pub hysteresis: HysteresisCalibration,
     /// Feel maps.
@@ -59,6 +61,7 @@ impl Calibration {
         Self {
             vehicle,
             intensity,
+            estimate: crate::estimate::EstimateCalibration::default(),
             hysteresis: HysteresisCalibration::default(),
             feel: FeelCalibration::default(),
             return_to_center: ReturnToCenterCalibration::default(),
@@ -79,6 +82,7 @@ impl Calibration {
         if v.wheelbase_m + v.understeer_gradient_rad_per_mps2 * v_kin * v_kin <= 0.0 {
             return Err(Fields::new("vehicle").out_of_range("understeer_gradient_rad_per_mps2"));
         }
+        self.estimate.validate("estimate")?;
         self.hysteresis.validate("hysteresis")?;
         self.feel.validate("feel")?;
         self.return_to_center.validate("return_to_center")?;

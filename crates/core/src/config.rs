@@ -17,6 +17,7 @@ pub struct ControllerConfig {
     pub(crate) blend_rate_per_step: f64,
     pub(crate) transient_damping_coefficient: f64,
     pub(crate) recovery_steps: u32,
+    pub(crate) estimate_coefficients: crate::estimate::EstimateCoefficients,
 }
 
 impl ControllerConfig {
@@ -45,6 +46,7 @@ impl ControllerConfig {
                 c.vehicle_loop.derivative_filter_s,
                 dt_s,
             ),
+            estimate_coefficients: crate::estimate::EstimateCoefficients::new(&c.estimate, dt_s),
             blend_rate_per_step: dt_s / c.feel.blend_time_s,
             transient_damping_coefficient: lowpass_coefficient(
                 1.0 / c.feel.virtual_transient_corner_radps,

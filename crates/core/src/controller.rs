@@ -53,6 +53,7 @@ struct CoreState {
     blend: StyleBlend,
     vehicle: VehicleLoopState,
     rtc: ReturnToCenterState,
+    estimate: crate::estimate::EstimateState,
     reference_rad: f64,
     reference_rate_radps: f64,
     target_intensity_mps2: f64,
@@ -75,6 +76,7 @@ impl ControllerState {
                 blend: StyleBlend::new(Style::Normal),
                 vehicle: VehicleLoopState::default(),
                 rtc: ReturnToCenterState::default(),
+                estimate: crate::estimate::EstimateState::default(),
                 reference_rad: 0.0,
                 reference_rate_radps: 0.0,
                 target_intensity_mps2: 0.0,
@@ -109,7 +111,14 @@ impl ControllerState {
 
 impl CoreState {
     /// Restarts the dynamic parts from the measurements (keeps the style blend and last output).
-    fn restart<T: PositionTracker>(&mut self, input: &StepInput, tracker: &mut T) {
+    fn restart<T: PositionTracker>(
+        &mut self,
+        cal: &crate::calibration::Calibration,
+        input: &StepInput,
+        tracker: &mut T,
+    ) {
+        self.estimate =
+            crate::estimate::EstimateState::new(&cal.estimate, &cal.vehicle, &measured(input));
         self.hysteresis = HysteresisState::default();
         self.hysteresis.acceleration =
             crate::filters::FilteredDerivative::new(input.steering_wheel_rate_radps);
@@ -124,6 +133,18 @@ impl CoreState {
         self.last_torque_nm = input.torsion_bar_torque_nm;
         tracker.reset(input.steering_wheel_angle_rad);
         self.mode = Mode::Running;
+    }
+}
+
+/// The raw measurements of `input` that the estimates read.
+fn measured(input: &StepInput) -> crate::estimate::Measured {
+    crate::estimate::Measured {
+        angle_rad: input.steering_wheel_angle_rad,
+        rate_radps: input.steering_wheel_rate_radps,
+        torque_nm: input.torsion_bar_torque_nm,
+        speed_mps: input.speed_mps,
+        lateral_accel_mps2: input.lateral_accel_mps2,
+        yaw_rate_radps: input.yaw_rate_radps,
     }
 }
 
@@ -162,14 +183,14 @@ fn step_core<T: PositionTracker>(
         return fault_step(config, state, Status::Fault(fault), input.style);
     }
     match state.mode {
-        Mode::Fresh => state.restart(input, tracker),
+        Mode::Fresh => state.restart(cal, input, tracker),
         Mode::Faulted { valid_steps } => {
             let n = valid_steps.saturating_add(1);
             if n < config.recovery_steps {
                 state.mode = Mode::Faulted { valid_steps: n };
                 return fault_step(config, state, Status::Recovering, input.style);
             }
-            state.restart(input, tracker);
+            state.restart(cal, input, tracker);
         }
         Mode::Running => {}
     }
@@ -178,6 +199,13 @@ fn step_core<T: PositionTracker>(
     let v = input.speed_mps;
     let theta = input.steering_wheel_angle_rad;
     let t_tb = input.torsion_bar_torque_nm;
+    let est = state.estimate.update(
+        &cal.estimate,
+        &cal.vehicle,
+        &config.estimate_coefficients,
+        &measured(input),
+        dt,
+    );
 
     // Module 1: intended torque and target intensity.
     let hyst = hysteresis::update(
@@ -204,7 +232,7 @@ fn step_core<T: PositionTracker>(
         &cal.intensity,
         theta,
         v,
-        input.lateral_accel_mps2,
+        est.lateral_accel_mps2,
     );
 
     // Module 2: vehicle-motion loop.
@@ -253,16 +281,16 @@ fn step_core<T: PositionTracker>(
     // Module 3: steering-position loop.
     // Column-angle estimate: collocated with the motor, so the steering-wheel mode stays outside
     // the loop. The twist offset it leaves in steady state is removed by the vehicle loop.
-    let measured = theta - t_tb / cal.vehicle.torsion_bar_stiffness_nm_per_rad;
+    let measured = est.angle_rad - est.torque_nm / cal.vehicle.torsion_bar_stiffness_nm_per_rad;
     // The inverse steady-state steering map at this speed, looked up once.
     let (k_hold, t_hold_max) = hold_parameters(&cal.position_loop, v);
     let k_fb = k_hold.max(cal.position_loop.stiffness_floor_nm_per_rad);
     let hold_at = |angle: f64| t_hold_max * libm::tanh(k_hold * angle / t_hold_max);
     let hold = hold_at(state.reference_rad);
     // The driver supplies T_tb of the column torque; cancel it with a lead for the motor lag.
-    let torque_rate = (t_tb - state.last_torque_nm) / dt;
-    state.last_torque_nm = t_tb;
-    let cancellation = t_tb + cal.position_loop.torque_cancellation_lead_s * torque_rate;
+    let torque_rate = (est.torque_nm - state.last_torque_nm) / dt;
+    state.last_torque_nm = est.torque_nm;
+    let cancellation = est.torque_nm + cal.position_loop.torque_cancellation_lead_s * torque_rate;
     let tracker_input = TrackerInput {
         reference_rad: state.reference_rad,
         reference_rate_radps: reference_rate,

@@ -71,7 +71,7 @@ pub fn measured_weight(cal: &IntensityCalibration, speed_mps: f64) -> f64 {
 }
 
 /// Steady lateral acceleration per steering-wheel angle at speed `v`, linear range, m/s^2 per rad.
-fn kinematic_gain(vehicle: &VehicleCalibration, v: f64) -> f64 {
+pub(crate) fn kinematic_gain(vehicle: &VehicleCalibration, v: f64) -> f64 {
     let v2 = v * v;
     v2 / (vehicle.steering_ratio
         * (vehicle.wheelbase_m + vehicle.understeer_gradient_rad_per_mps2 * v2))

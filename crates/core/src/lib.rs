@@ -16,6 +16,7 @@ pub mod calibration;
 pub mod config;
 pub mod controller;
 pub mod error;
+pub mod estimate;
 pub mod fault;
 pub mod feel_map;
 pub mod filters;
