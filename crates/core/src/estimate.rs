@@ -2,29 +2,25 @@
 //! measurements (see crates/core/README.md, "Signal estimates").
 //!
 //! ```text
-//! a_hat     = u + LP2_ay(a_y - u),      u = LP_vr(v r)           lateral acceleration
-//! theta_hat = LP_th(theta) + (1 - LP_th)(integral of omega)      steering-wheel angle
-//! T_hat     = LP_T(T_tb)                                         torsion-bar torque
+//! theta_hat = prediction + k_th (theta - prediction),  prediction = theta_hat + dt (omega_k + omega_k-1) / 2
+//! T_hat     = T_hat + k_T (T_tb - T_hat)
+//! a_hat     = u + LP2_ay(a_y - u)
+//! u         = v r, or LP_vr(v r) (use_yaw_rate), or a_y itself (not use_yaw_rate)
+//! u         = M + LP2_vr(v r - M), M = lag(theta_hat v^2 / (i_s (L + K v^2)))   (use_angle_model)
 //! ```
 //!
-//! - **Lateral acceleration.** The accelerometer's frame (50 Hz, about 0.13 m/s^2 of noise) is the
-//!   slow part only: it passes a two-stage low-pass (`LP2_ay`, each stage
-//!   `lateral_accel_crossover_s`). Above that crossover the estimate is `v r`, speed times the
-//!   measured yaw rate: in steady cornering `a_y = v r` exactly, grip loss and tire saturation show in
-//!   it as in a_y, and the yaw-rate sensor has no noise beyond its quantization (0.244 deg/s, at
-//!   100 km/h 0.12 m/s^2 per step). The two weights sum to one at every frequency, so a constant
-//!   offset between the two (sideslip rate, bias, bank) ends in the measured a_y after a few
-//!   crossover time constants.
 //! - **Angle.** A complementary filter of the measured angle and the integrated measured rate:
 //!   below `1 / angle_crossover_s` rad/s the angle, above it the rate's integral. With an exact rate
-//!   it returns the angle (up to the trapezoid's error), with a quantized angle it removes the
-//!   steps (0.1 deg in one millisecond) that the position loop's derivative would turn into torque
-//!   spikes.
+//!   it returns the angle (up to the trapezoid's error); with a quantized angle it spreads the
+//!   0.1 deg steps that the position loop's derivative would turn into torque spikes.
 //! - **Torque.** A first-order low-pass of `torque_filter_s` on the torsion-bar torque that feeds
-//!   the column-angle estimate and the cancellation (and the derivative of the cancellation's lead).
-//!
-//! A zero time constant makes the stage a pass-through (`a_hat = v r` for a zero crossover is not
-//! meant; use the measured a_y by a zero `lateral_accel_crossover_s` *and* `use_yaw_rate = false`).
+//!   the column-angle estimate and the cancellation (and the derivative of its lead).
+//! - **Lateral acceleration.** `LP2` is two first-order stages, each stage's gain raised to
+//!   `k (1 + (e / e0)^2)` (at most 1) for its innovation `e` (`innovation_scale_mps2`). The weights of
+//!   a_y, `v r` and the model sum to one at every frequency. The defaults make it a pass-through
+//!   (`a_hat = a_y` exactly, its stages skipped): with `v r` and the model on, the on-center ripple on
+//!   realistic sensors meets the issue's bar, but the lag it adds in the vehicle loop's band breaks
+//!   the 35 km/h return on the ideal plant (crates/core/README.md, "Signal estimates").
 
 use crate::error::CalibrationError;
 use crate::filters::lowpass_coefficient;
@@ -101,6 +97,9 @@ pub struct EstimateCoefficients {
     pub angle_model: f64,
     /// Of the torque low-pass.
     pub torque: f64,
+    /// The a_y estimate is the measurement itself (neither `v r` nor the model, no low-pass on
+    /// the fast part: the correction, starting at zero, stays zero), so its stages are skipped.
+    pub lateral_accel_pass_through: bool,
 }
 
 impl EstimateCoefficients {
@@ -112,6 +111,9 @@ impl EstimateCoefficients {
             angle: lowpass_coefficient(cal.angle_crossover_s, dt_s),
             angle_model: lowpass_coefficient(cal.angle_model_lag_s, dt_s),
             torque: lowpass_coefficient(cal.torque_filter_s, dt_s),
+            lateral_accel_pass_through: !cal.use_yaw_rate
+                && !cal.use_angle_model
+                && cal.yaw_rate_filter_s <= 0.0,
         }
     }
 }
@@ -202,15 +204,35 @@ impl EstimateState {
         m: &Measured,
         dt_s: f64,
     ) -> Estimates {
+        let predicted = self.angle_rad + 0.5 * dt_s * (m.rate_radps + self.last_rate_radps);
+        self.last_rate_radps = m.rate_radps;
+        self.angle_rad = predicted + k.angle * (m.angle_rad - predicted);
+
+        self.torque_nm += k.torque * (m.torque_nm - self.torque_nm);
+        Estimates {
+            lateral_accel_mps2: self.lateral_accel(cal, vehicle, k, m),
+            angle_rad: self.angle_rad,
+            torque_nm: self.torque_nm,
+        }
+    }
+}
+
+impl EstimateState {
+    fn lateral_accel(
+        &mut self,
+        cal: &EstimateCalibration,
+        vehicle: &VehicleCalibration,
+        k: &EstimateCoefficients,
+        m: &Measured,
+    ) -> f64 {
+        if k.lateral_accel_pass_through {
+            return m.lateral_accel_mps2;
+        }
         let raw = if cal.use_yaw_rate {
             m.speed_mps * m.yaw_rate_radps
         } else {
             m.lateral_accel_mps2
         };
-        let predicted = self.angle_rad + 0.5 * dt_s * (m.rate_radps + self.last_rate_radps);
-        self.last_rate_radps = m.rate_radps;
-        self.angle_rad = predicted + k.angle * (m.angle_rad - predicted);
-
         if cal.use_angle_model {
             let steady = self.angle_rad * kinematic_gain(vehicle, libm::fabs(m.speed_mps));
             self.model_mps2 += k.angle_model * (steady - self.model_mps2);
@@ -230,12 +252,7 @@ impl EstimateState {
         let e = self.correction_first_mps2 - self.correction_mps2;
         self.correction_mps2 += adaptive(k.lateral_accel, e, e0) * e;
 
-        self.torque_nm += k.torque * (m.torque_nm - self.torque_nm);
-        Estimates {
-            lateral_accel_mps2: u + self.correction_mps2,
-            angle_rad: self.angle_rad,
-            torque_nm: self.torque_nm,
-        }
+        u + self.correction_mps2
     }
 }
 
@@ -279,6 +296,46 @@ mod tests {
         // A 2 Hz, 0.3 rad sine with its exact rate: the trapezoid's error only (3.8 rad/s peak rate,
         // 1e-3 of its 1 ms step would be 3.8e-6 rad).
         assert!(worst < 1e-5, "angle error {worst}");
+    }
+
+    #[test]
+    fn the_a_y_estimate_settles_on_a_y_and_spreads_its_frame_noise() {
+        let cal = EstimateCalibration {
+            use_yaw_rate: true,
+            use_angle_model: true,
+            yaw_rate_filter_s: 0.15,
+            lateral_accel_crossover_s: 0.3,
+            ..EstimateCalibration::default()
+        };
+        let vehicle = crate::calibration::Calibration::default().vehicle;
+        let k = EstimateCoefficients::new(&cal, DT);
+        let v = 27.0;
+        let angle = 0.02;
+        let a_model = angle * kinematic_gain(&vehicle, v);
+        // A steady turn whose true a_y (= v r) is 20 % below the linear model's, and an
+        // accelerometer that reads it with +-0.13 m/s^2 alternating every 20 ms frame.
+        let a_true = 0.8 * a_model;
+        let at = |i: usize| Measured {
+            angle_rad: angle,
+            rate_radps: 0.0,
+            torque_nm: 0.0,
+            speed_mps: v,
+            lateral_accel_mps2: a_true + if (i / 20) & 1 == 0 { 0.13 } else { -0.13 },
+            yaw_rate_radps: a_true / v,
+        };
+        let mut s = EstimateState::new(&cal, &vehicle, &at(0));
+        let mut last = s.update(&cal, &vehicle, &k, &at(0), DT).lateral_accel_mps2;
+        let mut largest_step = 0.0f64;
+        for i in 1..5000 {
+            let a = s.update(&cal, &vehicle, &k, &at(i), DT).lateral_accel_mps2;
+            if i > 4000 {
+                largest_step = largest_step.max(libm::fabs(a - last));
+                assert!(libm::fabs(a - a_true) < 0.01, "at {i}: {a} vs {a_true}");
+            }
+            last = a;
+        }
+        // The raw frame steps by 0.26 m/s^2; through the 0.3 s double stage about 1e-3 per step.
+        assert!(largest_step < 0.26 / 100.0, "largest step {largest_step}");
     }
 
     #[test]
