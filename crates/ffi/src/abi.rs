@@ -13,6 +13,7 @@ use std::collections::BTreeSet;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Mutex;
+use steerfeel_core::Calibration;
 
 /// The controller period, s: every `steerfeel_controller_step` advances the controller by 1 ms.
 pub const STEERFEEL_PERIOD_S: f64 = 0.001;
@@ -123,18 +124,16 @@ pub unsafe extern "C" fn steerfeel_controller_new_from_toml(
     style: u32,
     out: *mut *mut SteerfeelController,
 ) -> SteerfeelStatus {
-    guard(|| {
-        if out.is_null() {
-            return Err(FfiError::NullPointer("out"));
-        }
-        // SAFETY: non-null, writable by the caller's promise.
-        unsafe { out.write(std::ptr::null_mut()) };
-        // SAFETY: the caller's promise on `calibration_toml`.
-        let text = unsafe { str_arg(calibration_toml, "calibration_toml") }?;
-        let style = style_from_code(style)?;
-        let controller = Controller::new(&calibration_from_toml(text)?, style)?;
-        Ok(publish(controller, out))
-    })
+    // SAFETY: the caller's promises on `out` and `calibration_toml`.
+    unsafe {
+        create(
+            out,
+            style,
+            calibration_toml,
+            "calibration_toml",
+            calibration_from_toml,
+        )
+    }
 }
 
 /// Creates a controller on the default calibration of a vehicle preset (`"paper"`,
@@ -151,16 +150,34 @@ pub unsafe extern "C" fn steerfeel_controller_new_for_vehicle(
     style: u32,
     out: *mut *mut SteerfeelController,
 ) -> SteerfeelStatus {
+    // SAFETY: the caller's promises on `out` and `vehicle`.
+    unsafe { create(out, style, vehicle, "vehicle", calibration_for_vehicle) }
+}
+
+/// What both constructors share: clears `*out`, reads the string argument `arg` (named `name` in
+/// errors), checks the style, builds the calibration from the string with `calibration`, and
+/// publishes the new controller's handle in `*out`.
+///
+/// # Safety
+/// `out` is null or writable; `arg` is null or a NUL-terminated string.
+#[allow(unsafe_code)]
+unsafe fn create(
+    out: *mut *mut SteerfeelController,
+    style: u32,
+    arg: *const c_char,
+    name: &'static str,
+    calibration: fn(&str) -> Result<Calibration, FfiError>,
+) -> SteerfeelStatus {
     guard(|| {
         if out.is_null() {
             return Err(FfiError::NullPointer("out"));
         }
         // SAFETY: non-null, writable by the caller's promise.
         unsafe { out.write(std::ptr::null_mut()) };
-        // SAFETY: the caller's promise on `vehicle`.
-        let name = unsafe { str_arg(vehicle, "vehicle") }?;
+        // SAFETY: the caller's promise on `arg`.
+        let text = unsafe { str_arg(arg, name) }?;
         let style = style_from_code(style)?;
-        let controller = Controller::new(&calibration_for_vehicle(name)?, style)?;
+        let controller = Controller::new(&calibration(text)?, style)?;
         Ok(publish(controller, out))
     })
 }
