@@ -264,9 +264,14 @@ fn five_ms_steps_hold_inputs_nan_faults_ramp_and_instances_reset() {
         "5 ms steps off the held native steps by {worst} Nm"
     );
 
-    // NaN torsion-bar torque from step 3000 on: fault status, finite command ramping to zero.
-    let mut rows: Vec<[f64; 6]> = run.iter().take(5000).map(|(i, _)| *i).collect();
-    for r in rows.iter_mut().skip(3000) {
+    // NaN torsion-bar torque from the step of the largest native assist in 1-4 s on (so the ramp
+    // starts from a clearly non-zero command): fault status, finite command ramping to zero.
+    let fault_at = (1000..4000)
+        .max_by(|&a, &b| run[a].1.abs().total_cmp(&run[b].1.abs()))
+        .unwrap_or(3000);
+    let end = fault_at + 2000;
+    let mut rows: Vec<[f64; 6]> = run.iter().take(end).map(|(i, _)| *i).collect();
+    for r in rows.iter_mut().skip(fault_at) {
         r[0] = f64::NAN;
     }
     let nan = dir.join("nan.csv");
@@ -277,11 +282,11 @@ fn five_ms_steps_hold_inputs_nan_faults_ramp_and_instances_reset() {
     ));
     let ramp_per_step = cal.limits.fault_ramp_nm_per_s * 1e-3;
     assert!(
-        out[2999].0.abs() > 0.1,
+        out[fault_at - 1].0.abs() > 0.1,
         "assisting before the fault ({} Nm)",
-        out[2999].0
+        out[fault_at - 1].0
     );
-    for k in 3000..5000 {
+    for k in fault_at..end {
         let (a, status, fault_input) = out[k];
         assert!(a.is_finite(), "step {k}");
         assert_eq!(
@@ -295,9 +300,9 @@ fn five_ms_steps_hold_inputs_nan_faults_ramp_and_instances_reset() {
         );
     }
     assert!(
-        out[4999].0.abs() < 1e-9,
+        out[end - 1].0.abs() < 1e-9,
         "ramped to zero ({} Nm)",
-        out[4999].0
+        out[end - 1].0
     );
 
     // Two instances in one process, one of them reset and rerun: identical commands.

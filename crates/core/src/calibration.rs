@@ -61,7 +61,7 @@ impl Calibration {
         Self {
             vehicle,
             intensity,
-            estimate: crate::estimate::EstimateCalibration::default(),
+            estimate: crate::estimate::EstimateCalibration::for_vehicle(p),
             hysteresis: HysteresisCalibration::default(),
             feel: FeelCalibration::default(),
             return_to_center: ReturnToCenterCalibration::default(),

@@ -242,6 +242,13 @@ fn step_core<T: PositionTracker>(
         &VehicleLoopInput {
             target_mps2: target_intensity,
             actual_mps2: intensity,
+            measured_mps2: steering_motion_intensity(
+                &cal.vehicle,
+                &cal.intensity,
+                theta,
+                v,
+                input.lateral_accel_mps2,
+            ),
             steering_wheel_angle_rad: theta,
             speed_mps: v,
             freeze_integrator: state.rtc.activation > 0.0

@@ -23,6 +23,7 @@ pub mod filters;
 pub mod hysteresis;
 pub mod input;
 pub mod intensity;
+pub mod lateral_observer;
 pub mod limiter;
 pub mod output;
 pub mod position_loop;

@@ -35,6 +35,12 @@ pub struct ReturnToCenterCalibration {
     pub max_return_rate_radps: [f64; SCHEDULE_POINTS],
     /// Smallest return velocity while off center, rad/s (so the last degrees do not crawl).
     pub min_return_rate_radps: [f64; SCHEDULE_POINTS],
+    /// Deceleration with which the trajectory arrives at center, rad/s^2: its rate is at most
+    /// `sqrt(2 a |theta|)`, so it reaches zero with the angle instead of stepping from the
+    /// minimum rate to zero (a reference-rate step that the position loop's derivative turns into
+    /// a torque step). 0 stops at once. (A calibration without it stops at once, as before.)
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub arrival_decel_radps2: f64,
     /// |torsion-bar torque| below which the wheel counts as released or held, Nm.
     pub release_torque_nm: f64,
     /// How long the release condition must hold before the function engages, s (a torque that
@@ -66,6 +72,8 @@ impl Default for ReturnToCenterCalibration {
             return_gain_per_s: [0.0, 1.5, 1.8, 2.0, 2.0, 2.0, 2.0, 2.0],
             max_return_rate_radps: [0.0, 1.2, 1.5, 1.5, 1.5, 1.5, 1.5, 1.5],
             min_return_rate_radps: [0.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1],
+            // Assumed: from the 0.1 rad/s minimum rate it brakes over the last 1 mrad, in 20 ms.
+            arrival_decel_radps2: 5.0,
             release_torque_nm: 0.4,
             release_delay_s: 0.2,
             // Between the ~130 rad/s^2 of a wheel let go at 20 deg, 100 km/h and the 20-40 rad/s^2
@@ -89,7 +97,8 @@ impl ReturnToCenterCalibration {
         let f = Fields::new(section);
         check_fields!(f, self,
             breakpoints: speed_breakpoints_mps;
-            non_negative: return_gain_per_s, max_return_rate_radps, min_return_rate_radps;
+            non_negative: return_gain_per_s, max_return_rate_radps, min_return_rate_radps,
+                arrival_decel_radps2;
             positive: release_torque_nm;
             non_negative: release_delay_s;
             positive: let_go_accel_radps2;
@@ -155,7 +164,13 @@ fn return_rate_at(
     if a == 0.0 {
         return 0.0;
     }
-    -libm::copysign((k * a).clamp(w_min, w_max), angle_rad)
+    let w = (k * a).clamp(w_min, w_max);
+    let w = if cal.arrival_decel_radps2 > 0.0 {
+        w.min(libm::sqrt(2.0 * cal.arrival_decel_radps2 * a))
+    } else {
+        w
+    };
+    -libm::copysign(w, angle_rad)
 }
 
 /// Below this, `s |theta_rtc - theta_map|`, rad, the low-passed activation snaps to zero, so the
@@ -287,6 +302,33 @@ mod tests {
             torque: lowpass_coefficient(c.torque_filter_s, dt),
             activation: lowpass_coefficient(c.activation_smoothing_s, dt),
         }
+    }
+
+    /// The trajectory arrives at center with its rate falling to zero at the arrival deceleration,
+    /// not stepping from the minimum return rate (0.1 rad/s) to zero in one period.
+    #[test]
+    fn the_trajectory_brakes_into_center() {
+        let c = Calibration::default().return_to_center;
+        let dt = 0.001;
+        let at = Located::new(&c.speed_breakpoints_mps, 20.0);
+        let w_max = at.interp(&c.max_return_rate_radps);
+        let mut angle = 0.01;
+        let mut last_rate = return_rate_at(&c, angle, &at, w_max);
+        let mut largest_change = 0.0f64;
+        for _ in 0..2_000 {
+            let next = angle + return_rate_at(&c, angle, &at, w_max) * dt;
+            angle = if next * angle < 0.0 { 0.0 } else { next };
+            let rate = return_rate_at(&c, angle, &at, w_max);
+            largest_change = largest_change.max((rate - last_rate).abs());
+            last_rate = rate;
+        }
+        assert_eq!(angle, 0.0, "arrived");
+        // One period's change at 5 rad/s^2 is 0.005 rad/s; the discrete sqrt profile's last step
+        // is at most twice that.
+        assert!(
+            largest_change <= 2.0 * c.arrival_decel_radps2 * dt,
+            "{largest_change}"
+        );
     }
 
     /// The activation's rate never steps: with the ramp `p` moving at most dt/T per step and

@@ -24,6 +24,8 @@ pub struct VehicleParameters {
     pub front_cornering_stiffness_n_per_rad: f64,
     /// Rear axle cornering stiffness (both tires), N/rad.
     pub rear_cornering_stiffness_n_per_rad: f64,
+    /// Yaw moment of inertia, kg m^2.
+    pub yaw_inertia_kg_m2: f64,
     /// Overall steering ratio, steering-wheel angle / road-wheel angle.
     pub steering_ratio: f64,
     /// Pneumatic trail at zero slip, m (falls linearly to zero at the sliding slip angle).
@@ -65,6 +67,8 @@ impl VehicleParameters {
             cg_to_rear_axle_m: 1.68,
             front_cornering_stiffness_n_per_rad: 68_000.0,
             rear_cornering_stiffness_n_per_rad: 64_000.0,
+            // The simulator's `paper` preset (docs/plant-contract.md).
+            yaw_inertia_kg_m2: 1536.7,
             steering_ratio: 16.0,
             pneumatic_trail_m: 0.04,
             mechanical_trail_m: 0.02,
@@ -90,6 +94,7 @@ impl VehicleParameters {
         check_fields!(f, self,
             positive: mass_kg, cg_to_front_axle_m, cg_to_rear_axle_m,
                 front_cornering_stiffness_n_per_rad, rear_cornering_stiffness_n_per_rad,
+                yaw_inertia_kg_m2,
                 steering_ratio, tire_twist_radius_m, tire_twist_relaxation_m, design_mu,
                 steering_wheel_inertia_kg_m2, torsion_bar_stiffness_nm_per_rad, column_inertia_kg_m2;
             non_negative: pneumatic_trail_m, mechanical_trail_m, jacking_lever_m_per_rad,

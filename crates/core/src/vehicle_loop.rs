@@ -159,6 +159,10 @@ pub struct VehicleLoopInput {
     pub target_mps2: f64,
     /// Actual intensity, m/s^2.
     pub actual_mps2: f64,
+    /// Actual intensity from the measured lateral acceleration as it arrives, m/s^2: the grip
+    /// check reads it, because the estimate in `actual_mps2` leans on the linear model between
+    /// corrections and so would see a saturating tire late.
+    pub measured_mps2: f64,
     /// Measured steering-wheel angle, rad.
     pub steering_wheel_angle_rad: f64,
     /// Speed, m/s.
@@ -203,7 +207,7 @@ pub fn update(
         libm::fabs(predicted),
     );
     let ratio_grip = if trust > 0.0 {
-        let ratio = input.actual_mps2 / predicted; // negative = pointing the wrong way: saturated too
+        let ratio = input.measured_mps2 / predicted; // negative = pointing the wrong way: saturated too
         smoothstep(cal.grip_ratio_saturated, cal.grip_ratio_gripping, ratio)
     } else {
         1.0
@@ -255,6 +259,7 @@ mod tests {
         VehicleLoopInput {
             target_mps2: target,
             actual_mps2: actual,
+            measured_mps2: actual,
             steering_wheel_angle_rad: angle,
             speed_mps: 25.0,
             freeze_integrator: false,

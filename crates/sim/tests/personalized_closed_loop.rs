@@ -289,7 +289,8 @@ fn snowy_road_beyond_grip_does_not_wind_up_the_vehicle_loop() {
         assert!(peak < 3.2, "{style:?}: the road must saturate, peak {peak}");
         assert!(
             c.min_grip < 0.2,
-            "{style:?}: grip check never saw saturation"
+            "{style:?}: grip check never saw saturation (least grip factor {})",
+            c.min_grip
         );
         // The integrator stays far from its 2 m/s^2 limit, the driver torque stays plausible, no
         // fault, and the torque shows no fast oscillation (sample-to-sample change at 100 Hz).

@@ -27,6 +27,7 @@ pub fn core_vehicle_parameters(plant: &PlantConfig) -> VehicleParameters {
         cg_to_rear_axle_m: v.cg_to_rear_axle_m,
         front_cornering_stiffness_n_per_rad: v.front_cornering_stiffness_n_per_rad,
         rear_cornering_stiffness_n_per_rad: v.rear_cornering_stiffness_n_per_rad,
+        yaw_inertia_kg_m2: v.yaw_inertia_kg_m2,
         steering_ratio: v.steering_ratio,
         pneumatic_trail_m: e.pneumatic_trail_m,
         mechanical_trail_m: e.mechanical_trail_m,
