@@ -105,6 +105,10 @@ impl VehicleLoopCalibration {
     }
 }
 
+/// Width of the smooth step from "asks for less angle" to "asks for more", in `error x
+/// predicted`, (m/s^2)^2: 0.2 m/s^2 of error at 0.25 m/s^2 of prediction.
+const ASKS_MORE_BAND_MPS2_SQ: f64 = 0.05;
+
 /// Grip factor below which the integrator no longer integrates.
 const GRIP_TO_INTEGRATE: f64 = 0.99;
 
@@ -217,9 +221,11 @@ pub fn update(
         lowpass_coefficient(cal.grip_filter_s, dt_s) * (instant_grip - state.grip_factor);
     let grip_factor = state.grip_factor;
     // Only a correction that asks for *more* angle in the direction of the predicted force is
-    // useless on a saturated tire; a correction back toward grip stays.
-    let asks_more = error * predicted > 0.0;
-    let effective_grip = if asks_more { grip_factor } else { 1.0 };
+    // useless on a saturated tire; a correction back toward grip stays. The switch between the two
+    // is a smooth step in `error x predicted`, so the correction never steps when the lagged
+    // prediction or the error passes through zero while the grip factor is below one.
+    let asks_more = smoothstep(0.0, ASKS_MORE_BAND_MPS2_SQ, error * predicted);
+    let effective_grip = 1.0 - asks_more * (1.0 - grip_factor);
 
     // The integrator only integrates on a gripping tire, whichever way the error points: on a
     // saturated one neither more nor less angle changes the lateral acceleration at once (a
