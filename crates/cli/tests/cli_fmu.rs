@@ -14,10 +14,11 @@ use steerfeel_core::Style;
 use steerfeel_ffi::{calibration_for_vehicle, Controller, SteerfeelInput};
 use steerfeel_testkit::{require_or_skip, Tool};
 
-const ECU_INPUTS: [&str; 6] = [
+const ECU_INPUTS: [&str; 7] = [
     "torsion_bar_torque_nm",
     "steering_wheel_angle_rad",
     "steering_wheel_rate_radps",
+    "column_angle_rad",
     "speed_mps",
     "lateral_accel_mps2",
     "yaw_rate_radps",
@@ -86,7 +87,7 @@ fn parse_replay(text: &str) -> Vec<(f64, i32, i32)> {
 
 /// A 1 kHz `simulate` run's rows 1.. (row 0 is before any step): the six `ecu_` inputs and
 /// `assist_command_nm`.
-fn native_run(dir: &Path, scenario: &str, style: &str) -> Vec<([f64; 6], f64)> {
+fn native_run(dir: &Path, scenario: &str, style: &str) -> Vec<([f64; 7], f64)> {
     let csv = dir.join(format!("{scenario}-{style}.csv"));
     let o = steerfeel(&[
         "simulate",
@@ -120,7 +121,7 @@ fn native_run(dir: &Path, scenario: &str, style: &str) -> Vec<([f64; 6], f64)> {
         .collect()
 }
 
-fn write_inputs(path: &Path, rows: &[[f64; 6]]) {
+fn write_inputs(path: &Path, rows: &[[f64; 7]]) {
     let mut text = ECU_INPUTS.join(",") + "\n";
     for r in rows {
         text += &r.map(|v| format!("{v:?}")).join(",");
@@ -129,14 +130,15 @@ fn write_inputs(path: &Path, rows: &[[f64; 6]]) {
     std::fs::write(path, text).unwrap();
 }
 
-fn input(r: &[f64; 6], style: Style) -> SteerfeelInput {
+fn input(r: &[f64; 7], style: Style) -> SteerfeelInput {
     SteerfeelInput {
         torsion_bar_torque_nm: r[0],
         steering_wheel_angle_rad: r[1],
         steering_wheel_rate_radps: r[2],
-        speed_mps: r[3],
-        lateral_accel_mps2: r[4],
-        yaw_rate_radps: r[5],
+        column_angle_rad: r[3],
+        speed_mps: r[4],
+        lateral_accel_mps2: r[5],
+        yaw_rate_radps: r[6],
         style: style as u32,
     }
 }
@@ -163,15 +165,17 @@ fn fmpy_validates_the_fmu_of_every_style_and_catches_a_broken_one() {
             "{style}: {text}"
         );
     }
-    // The check can fail: an output left out of the model structure is a problem.
+    // The check can fail: an output left out of the model structure is a problem (the first
+    // output's 1-based variable index follows the inputs).
     let broken = dir.join("broken.fmu");
     let script = format!(
         "import zipfile\nsrc=zipfile.ZipFile({:?})\ndst=zipfile.ZipFile({:?},'w')\n\
          for i in src.infolist():\n    d=src.read(i.filename)\n    \
-         if i.filename=='modelDescription.xml': d=d.replace(b'<Unknown index=\"7\" dependencies=\"\"/>',b'')\n    \
+         if i.filename=='modelDescription.xml': d=d.replace(b'<Unknown index=\"{}\" dependencies=\"\"/>',b'')\n    \
          dst.writestr(i,d)\ndst.close()\n",
         path_str(&dir.join("normal.fmu")),
-        path_str(&broken)
+        path_str(&broken),
+        ECU_INPUTS.len() + 1,
     );
     assert!(Command::new(&py)
         .args(["-c", &script])
@@ -239,7 +243,7 @@ fn five_ms_steps_hold_inputs_nan_faults_ramp_and_instances_reset() {
     let cal = calibration_for_vehicle("paper").unwrap();
 
     // 5 ms communication steps on every fifth row, held: the Rust API stepped 5 times per row.
-    let held: Vec<[f64; 6]> = run.iter().step_by(5).map(|(i, _)| *i).collect();
+    let held: Vec<[f64; 7]> = run.iter().step_by(5).map(|(i, _)| *i).collect();
     let inputs = dir.join("held.csv");
     write_inputs(&inputs, &held);
     let fmu_out = parse_replay(&run_driver(
@@ -270,7 +274,7 @@ fn five_ms_steps_hold_inputs_nan_faults_ramp_and_instances_reset() {
         .max_by(|&a, &b| run[a].1.abs().total_cmp(&run[b].1.abs()))
         .unwrap_or(3000);
     let end = fault_at + 2000;
-    let mut rows: Vec<[f64; 6]> = run.iter().take(end).map(|(i, _)| *i).collect();
+    let mut rows: Vec<[f64; 7]> = run.iter().take(end).map(|(i, _)| *i).collect();
     for r in rows.iter_mut().skip(fault_at) {
         r[0] = f64::NAN;
     }

@@ -13,10 +13,11 @@ use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
-const ECU_INPUTS: [&str; 6] = [
+const ECU_INPUTS: [&str; 7] = [
     "ecu_torsion_bar_torque_nm",
     "ecu_steering_wheel_angle_rad",
     "ecu_steering_wheel_rate_radps",
+    "ecu_column_angle_rad",
     "ecu_speed_mps",
     "ecu_lateral_accel_mps2",
     "ecu_yaw_rate_radps",
@@ -56,9 +57,10 @@ fn replay(header: &[String], rows: &[Vec<f64>], controller: &mut dyn EpsControll
             torsion_bar_torque_nm: row[inputs[0]],
             steering_wheel_angle_rad: row[inputs[1]],
             steering_wheel_rate_radps: row[inputs[2]],
-            speed_mps: row[inputs[3]],
-            lateral_accel_mps2: row[inputs[4]],
-            yaw_rate_radps: row[inputs[5]],
+            column_angle_rad: row[inputs[3]],
+            speed_mps: row[inputs[4]],
+            lateral_accel_mps2: row[inputs[5]],
+            yaw_rate_radps: row[inputs[6]],
         };
         let got = controller.step(&sensors).assist_torque_nm;
         worst = worst.max((got - row[command]).abs());
@@ -125,7 +127,10 @@ fn replaying_the_ecu_columns_reproduces_the_personalized_command() {
 fn ecu_columns_come_after_the_old_ones_and_the_flag_is_checked() {
     let (header, rows) = simulate_1khz("columns", &["--scenario", "return", "--sensors", "ideal"]);
     let n = header.len();
-    let tail: Vec<&str> = header[n - 7..].iter().map(String::as_str).collect();
+    let tail: Vec<&str> = header[n - ECU_INPUTS.len() - 1..]
+        .iter()
+        .map(String::as_str)
+        .collect();
     let mut want = ECU_INPUTS.to_vec();
     want.push("assist_command_nm");
     assert_eq!(tail, want);

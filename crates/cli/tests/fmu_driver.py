@@ -27,6 +27,7 @@ INPUTS = [
     "torsion_bar_torque_nm",
     "steering_wheel_angle_rad",
     "steering_wheel_rate_radps",
+    "column_angle_rad",
     "speed_mps",
     "lateral_accel_mps2",
     "yaw_rate_radps",

@@ -21,6 +21,7 @@ fn bench_step(c: &mut Criterion) {
             let input = StepInput {
                 torsion_bar_torque_nm: 2.0 * s,
                 steering_wheel_angle_rad: 0.3 * s,
+                column_angle_rad: 0.3 * s,
                 steering_wheel_rate_radps: 0.377 * libm::cos(2.0 * core::f64::consts::PI * 0.2 * t),
                 speed_mps: 22.2,
                 lateral_accel_mps2: 2.5 * s,

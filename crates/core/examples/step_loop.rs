@@ -25,6 +25,7 @@ fn main() {
         let input = StepInput {
             torsion_bar_torque_nm: 2.0 * s,
             steering_wheel_angle_rad: 0.3 * s,
+            column_angle_rad: 0.3 * s,
             steering_wheel_rate_radps: 0.377 * libm::cos(w * t),
             speed_mps: 22.2,
             lateral_accel_mps2: 2.5 * s,

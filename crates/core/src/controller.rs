@@ -125,13 +125,15 @@ impl CoreState {
         self.vehicle = VehicleLoopState::default();
         self.rtc = ReturnToCenterState {
             torque_filtered_nm: input.torsion_bar_torque_nm,
-            desired_angle_rad: input.steering_wheel_angle_rad,
+            desired_angle_rad: input.column_angle_rad,
             ..ReturnToCenterState::default()
         };
-        self.reference_rad = input.steering_wheel_angle_rad;
+        // The reference restarts from the signal the position loop feeds back, so a restart under
+        // load (the column twisted against the wheel) does not step the error.
+        self.reference_rad = input.column_angle_rad;
         self.reference_rate_radps = 0.0;
         self.last_torque_nm = input.torsion_bar_torque_nm;
-        tracker.reset(input.steering_wheel_angle_rad);
+        tracker.reset(input.column_angle_rad);
         self.mode = Mode::Running;
     }
 }
@@ -139,8 +141,7 @@ impl CoreState {
 /// The raw measurements of `input` that the estimates read.
 fn measured(input: &StepInput) -> crate::estimate::Measured {
     crate::estimate::Measured {
-        angle_rad: input.steering_wheel_angle_rad,
-        rate_radps: input.steering_wheel_rate_radps,
+        column_angle_rad: input.column_angle_rad,
         torque_nm: input.torsion_bar_torque_nm,
         speed_mps: input.speed_mps,
         lateral_accel_mps2: input.lateral_accel_mps2,
@@ -286,9 +287,10 @@ fn step_core<T: PositionTracker>(
     state.reference_rate_radps = reference_rate;
 
     // Module 3: steering-position loop.
-    // Column-angle estimate: collocated with the motor, so the steering-wheel mode stays outside
-    // the loop. The twist offset it leaves in steady state is removed by the vehicle loop.
-    let measured = est.angle_rad - est.torque_nm / cal.vehicle.torsion_bar_stiffness_nm_per_rad;
+    // The column angle from the motor's position sensor: collocated with the motor, so the
+    // steering-wheel mode stays outside the loop. The twist offset it leaves in steady state is
+    // removed by the vehicle loop.
+    let measured = input.column_angle_rad;
     // The inverse steady-state steering map at this speed, looked up once.
     let (k_hold, t_hold_max) = hold_parameters(&cal.position_loop, v);
     let k_fb = k_hold.max(cal.position_loop.stiffness_floor_nm_per_rad);

@@ -12,7 +12,7 @@ use crate::validate::{check_fields, Fields};
 pub struct InputLimits {
     /// Largest |torsion-bar torque|, Nm (sensor range).
     pub max_torque_nm: f64,
-    /// Largest |steering-wheel angle|, rad.
+    /// Largest |steering-wheel angle| and |column angle|, rad.
     pub max_angle_rad: f64,
     /// Largest |steering-wheel rate|, rad/s.
     pub max_rate_radps: f64,
@@ -70,6 +70,8 @@ pub enum InputField {
     YawRate,
     /// Not an input: an internal signal went non-finite (a defect; reported, never propagated).
     Internal,
+    /// `column_angle_rad`.
+    ColumnAngle,
 }
 
 /// How it was bad.
@@ -123,6 +125,11 @@ pub fn check_input(limits: &InputLimits, input: &StepInput) -> Result<(), InputF
         input.steering_wheel_rate_radps,
         limits.max_rate_radps,
         InputField::SteeringWheelRate,
+    )?;
+    check(
+        input.column_angle_rad,
+        limits.max_angle_rad,
+        InputField::ColumnAngle,
     )?;
     check(input.speed_mps, limits.max_speed_mps, InputField::Speed)?;
     check(

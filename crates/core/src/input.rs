@@ -11,6 +11,10 @@ pub struct StepInput {
     pub steering_wheel_angle_rad: f64,
     /// Steering-wheel rate, rad/s.
     pub steering_wheel_rate_radps: f64,
+    /// Column angle from the assist motor's position sensor, referred to the steering wheel (motor
+    /// angle over the gear ratio), rad, positive = left, zero where the steering-wheel angle is
+    /// zero with no torsion-bar twist. The position loop closes on it.
+    pub column_angle_rad: f64,
     /// Vehicle speed, m/s.
     pub speed_mps: f64,
     /// Lateral acceleration, m/s^2, positive = left.

@@ -151,6 +151,7 @@ fn run(
         let input = StepInput {
             torsion_bar_torque_nm: plant.torsion_bar(),
             steering_wheel_angle_rad: plant.th_sw,
+            column_angle_rad: plant.th_c,
             steering_wheel_rate_radps: plant.w_sw,
             speed_mps: plant.vx,
             lateral_accel_mps2: a_y,

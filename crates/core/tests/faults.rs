@@ -39,15 +39,17 @@ fn input() -> impl Strategy<Value = StepInput> {
     (
         signal(12.0),
         signal(10.0),
+        signal(10.0),
         signal(30.0),
         signal(60.0),
         signal(20.0),
         signal(3.0),
         style(),
     )
-        .prop_map(|(t, a, r, v, ay, yaw, style)| StepInput {
+        .prop_map(|(t, a, c, r, v, ay, yaw, style)| StepInput {
             torsion_bar_torque_nm: t,
             steering_wheel_angle_rad: a,
+            column_angle_rad: c,
             steering_wheel_rate_radps: r,
             speed_mps: v,
             lateral_accel_mps2: ay,
@@ -61,6 +63,7 @@ fn is_bad(i: &StepInput) -> bool {
     let bad = |x: f64, m: f64| !x.is_finite() || x.abs() > m;
     bad(i.torsion_bar_torque_nm, l.max_torque_nm)
         || bad(i.steering_wheel_angle_rad, l.max_angle_rad)
+        || bad(i.column_angle_rad, l.max_angle_rad)
         || bad(i.steering_wheel_rate_radps, l.max_rate_radps)
         || bad(i.speed_mps, l.max_speed_mps)
         || bad(i.lateral_accel_mps2, l.max_lateral_accel_mps2)
@@ -103,7 +106,7 @@ proptest! {
         let mut last = 0.0;
         for (k, (t, a, r, v)) in seq.iter().enumerate() {
             let flip = if k % 2 == 0 { 1.0 } else { -1.0 };
-            let i = StepInput { torsion_bar_torque_nm: flip * t, steering_wheel_angle_rad: flip * a, steering_wheel_rate_radps: -flip * r, speed_mps: *v, lateral_accel_mps2: flip * 3.0, yaw_rate_radps: -flip * 0.2, style: Style::Normal };
+            let i = StepInput { torsion_bar_torque_nm: flip * t, steering_wheel_angle_rad: flip * a, column_angle_rad: flip * a, steering_wheel_rate_radps: -flip * r, speed_mps: *v, lateral_accel_mps2: flip * 3.0, yaw_rate_radps: -flip * 0.2, style: Style::Normal };
             let out = step(&cfg, &mut state, &i);
             prop_assert!(!matches!(out.status, Status::Fault(_)));
             prop_assert!(out.assist_torque_nm.is_finite() && out.assist_torque_nm.abs() <= lim.max_assist_nm);
@@ -135,6 +138,7 @@ fn fault_mid_corner_ramps_out_and_recovery_ramps_back_without_a_spike() {
     let good = StepInput {
         torsion_bar_torque_nm: 3.0,
         steering_wheel_angle_rad: 0.6,
+        column_angle_rad: 0.6,
         steering_wheel_rate_radps: 0.0,
         speed_mps: 0.5,
         lateral_accel_mps2: 0.0,

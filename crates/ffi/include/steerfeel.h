@@ -95,6 +95,8 @@ enum SteerfeelFaultInput
   STEERFEEL_FAULT_INPUT_YAW_RATE = 6,
   // Not an input: an internal signal went non-finite (reported, never propagated).
   STEERFEEL_FAULT_INPUT_INTERNAL = 7,
+  // `column_angle_rad`.
+  STEERFEEL_FAULT_INPUT_COLUMN_ANGLE = 8,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -159,6 +161,9 @@ typedef struct SteerfeelInput {
   double steering_wheel_angle_rad;
   // Steering-wheel rate, rad/s.
   double steering_wheel_rate_radps;
+  // Column angle from the assist motor's position sensor, referred to the steering wheel
+  // (motor angle over the gear ratio), rad, positive = left; the position loop closes on it.
+  double column_angle_rad;
   // Vehicle speed, m/s.
   double speed_mps;
   // Lateral acceleration, m/s^2, positive = left.

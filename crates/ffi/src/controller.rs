@@ -142,6 +142,7 @@ impl Controller {
                 torsion_bar_torque_nm: input.torsion_bar_torque_nm,
                 steering_wheel_angle_rad: input.steering_wheel_angle_rad,
                 steering_wheel_rate_radps: input.steering_wheel_rate_radps,
+                column_angle_rad: input.column_angle_rad,
                 speed_mps: input.speed_mps,
                 lateral_accel_mps2: input.lateral_accel_mps2,
                 yaw_rate_radps: input.yaw_rate_radps,

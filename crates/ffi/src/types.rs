@@ -127,6 +127,8 @@ pub enum SteerfeelFaultInput {
     YawRate = 6,
     /// Not an input: an internal signal went non-finite (reported, never propagated).
     Internal = 7,
+    /// `column_angle_rad`.
+    ColumnAngle = 8,
 }
 
 impl SteerfeelFaultInput {
@@ -142,6 +144,7 @@ impl SteerfeelFaultInput {
             Self::LateralAccel => "lateral_accel_mps2",
             Self::YawRate => "yaw_rate_radps",
             Self::Internal => "internal signal",
+            Self::ColumnAngle => "column_angle_rad",
         }
     }
 }
@@ -156,6 +159,7 @@ impl From<InputField> for SteerfeelFaultInput {
             InputField::LateralAccel => Self::LateralAccel,
             InputField::YawRate => Self::YawRate,
             InputField::Internal => Self::Internal,
+            InputField::ColumnAngle => Self::ColumnAngle,
         }
     }
 }
@@ -183,6 +187,9 @@ pub struct SteerfeelInput {
     pub steering_wheel_angle_rad: f64,
     /// Steering-wheel rate, rad/s.
     pub steering_wheel_rate_radps: f64,
+    /// Column angle from the assist motor's position sensor, referred to the steering wheel
+    /// (motor angle over the gear ratio), rad, positive = left; the position loop closes on it.
+    pub column_angle_rad: f64,
     /// Vehicle speed, m/s.
     pub speed_mps: f64,
     /// Lateral acceleration, m/s^2, positive = left.

@@ -55,6 +55,7 @@ fn input(k: usize) -> SteerfeelInput {
     SteerfeelInput {
         torsion_bar_torque_nm: 2.0 * (2.0 * t).sin(),
         steering_wheel_angle_rad: 0.3 * (2.0 * t).sin(),
+        column_angle_rad: 0.3 * (2.0 * t).sin(),
         steering_wheel_rate_radps: 0.6 * (2.0 * t).cos(),
         speed_mps: 20.0,
         lateral_accel_mps2: 1.5 * (2.0 * t).sin(),

@@ -106,6 +106,7 @@ fn inputs_of(s: &Sample, style: Style) -> SteerfeelInput {
         torsion_bar_torque_nm: s.ecu_torsion_bar_torque_nm,
         steering_wheel_angle_rad: s.ecu_steering_wheel_angle_rad,
         steering_wheel_rate_radps: s.ecu_steering_wheel_rate_radps,
+        column_angle_rad: s.ecu_column_angle_rad,
         speed_mps: s.ecu_speed_mps,
         lateral_accel_mps2: s.ecu_lateral_accel_mps2,
         yaw_rate_radps: s.ecu_yaw_rate_radps,
@@ -129,15 +130,16 @@ fn run_example(
     style: Style,
     trace: &[Sample],
 ) -> Vec<Line> {
-    let mut csv = String::from("torsion_bar_torque_nm,steering_wheel_angle_rad,steering_wheel_rate_radps,speed_mps,lateral_accel_mps2,yaw_rate_radps\n");
+    let mut csv = String::from("torsion_bar_torque_nm,steering_wheel_angle_rad,steering_wheel_rate_radps,column_angle_rad,speed_mps,lateral_accel_mps2,yaw_rate_radps\n");
     for s in trace {
         let i = inputs_of(s, style);
         writeln!(
             csv,
-            "{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{}",
             i.torsion_bar_torque_nm,
             i.steering_wheel_angle_rad,
             i.steering_wheel_rate_radps,
+            i.column_angle_rad,
             i.speed_mps,
             i.lateral_accel_mps2,
             i.yaw_rate_radps

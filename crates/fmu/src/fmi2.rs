@@ -87,7 +87,7 @@ pub struct Instance {
     base_style: Style,
     parameters: [f64; PARAMETERS.len()],
     style: Style,
-    inputs: [f64; 6],
+    inputs: [f64; 7],
     output: SteerfeelOutput,
     controller: Option<Controller>,
     mode: Mode,
@@ -144,7 +144,7 @@ impl Instance {
     fn reset(&mut self) {
         self.parameters = parameter_values(&self.base);
         self.style = self.base_style;
-        self.inputs = [0.0; 6];
+        self.inputs = [0.0; 7];
         self.output = initial_output(self.base_style);
         self.controller = None;
         self.mode = Mode::Instantiated;
@@ -185,11 +185,12 @@ impl Instance {
         let Some(controller) = self.controller.as_mut() else {
             return self.error("no controller (initialization failed)");
         };
-        let [t, a, r, v, ay, yaw] = self.inputs;
+        let [t, a, r, c, v, ay, yaw] = self.inputs;
         let input = SteerfeelInput {
             torsion_bar_torque_nm: t,
             steering_wheel_angle_rad: a,
             steering_wheel_rate_radps: r,
+            column_angle_rad: c,
             speed_mps: v,
             lateral_accel_mps2: ay,
             yaw_rate_radps: yaw,
@@ -436,7 +437,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             base_style: Style::Normal,
             parameters: parameter_values(&Calibration::default()),
             style: Style::Normal,
-            inputs: [0.0; 6],
+            inputs: [0.0; 7],
             output: initial_output(Style::Normal),
             controller: None,
             mode: Mode::Instantiated,

@@ -89,7 +89,7 @@ pub fn model_description(calibration: &Calibration, style: Style, guid: &str) ->
     }
     for (vr, name, desc) in [
         (STATUS_VR, "status", "Step status: 0 ok, 1 limited, 2 fault (output ramping to zero), 3 recovering"),
-        (FAULT_INPUT_VR, "fault_input", "Faulted input: 0 none, 1 torsion_bar_torque_nm, 2 steering_wheel_angle_rad, 3 steering_wheel_rate_radps, 4 speed_mps, 5 lateral_accel_mps2, 6 yaw_rate_radps, 7 internal"),
+        (FAULT_INPUT_VR, "fault_input", "Faulted input: 0 none, 1 torsion_bar_torque_nm, 2 steering_wheel_angle_rad, 3 steering_wheel_rate_radps, 4 speed_mps, 5 lateral_accel_mps2, 6 yaw_rate_radps, 7 internal, 8 column_angle_rad"),
     ] {
         index += 1;
         outputs.push(index);

@@ -4,9 +4,9 @@
 use steerfeel_core::Calibration;
 use steerfeel_ffi::SteerfeelOutput;
 
-/// The real inputs, value references 0..6, in `SteerfeelInput` order: the simulator's `ecu_`
+/// The real inputs, value references 0..7, in `SteerfeelInput` order: the simulator's `ecu_`
 /// columns without the prefix, with their units and descriptions.
-pub const INPUTS: [(&str, &str, &str); 6] = [
+pub const INPUTS: [(&str, &str, &str); 7] = [
     (
         "torsion_bar_torque_nm",
         "Nm",
@@ -18,6 +18,11 @@ pub const INPUTS: [(&str, &str, &str); 6] = [
         "Steering-wheel angle, positive = left",
     ),
     ("steering_wheel_rate_radps", "rad/s", "Steering-wheel rate"),
+    (
+        "column_angle_rad",
+        "rad",
+        "Column angle from the assist motor's position sensor, referred to the steering wheel",
+    ),
     ("speed_mps", "m/s", "Vehicle speed"),
     (
         "lateral_accel_mps2",

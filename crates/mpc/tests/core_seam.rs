@@ -53,6 +53,7 @@ fn sensors(plant: &Plant) -> StepInput {
     StepInput {
         torsion_bar_torque_nm: plant.torsion_bar_torque(),
         steering_wheel_angle_rad: plant.x[0],
+        column_angle_rad: plant.x[2],
         steering_wheel_rate_radps: plant.x[1],
         speed_mps: plant.speed_mps,
         lateral_accel_mps2: p.lateral_accel_gain_mps2_per_rad(plant.speed_mps) * road_wheel,

@@ -57,6 +57,7 @@ fn recorded_sensors_of(
         .map(|s| EcuSensors {
             torsion_bar_torque_nm: s.torsion_bar_torque_nm,
             steering_wheel_angle_rad: s.steering_wheel_angle_rad,
+            column_angle_rad: s.ecu_column_angle_rad,
             steering_wheel_rate_radps: s.steering_wheel_rate_radps,
             speed_mps: s.speed_mps,
             lateral_accel_mps2: s.lateral_accel_mps2,

@@ -168,6 +168,7 @@ fn sample_of(plant: &Plant, time_s: f64, hand_torque_nm: f64, signals: &FeelSign
         ecu_torsion_bar_torque_nm: o.torsion_bar_torque_nm,
         ecu_steering_wheel_angle_rad: s.steering.steering_wheel_angle_rad,
         ecu_steering_wheel_rate_radps: s.steering.steering_wheel_rate_radps,
+        ecu_column_angle_rad: s.steering.column_angle_rad,
         ecu_speed_mps: s.body.vx_mps,
         ecu_lateral_accel_mps2: o.lateral_accel_mps2,
         ecu_yaw_rate_radps: s.body.yaw_rate_radps,
@@ -185,6 +186,7 @@ fn first_computed(initial: &mut Sample, first: &Sample) {
     initial.ecu_torsion_bar_torque_nm = first.ecu_torsion_bar_torque_nm;
     initial.ecu_steering_wheel_angle_rad = first.ecu_steering_wheel_angle_rad;
     initial.ecu_steering_wheel_rate_radps = first.ecu_steering_wheel_rate_radps;
+    initial.ecu_column_angle_rad = first.ecu_column_angle_rad;
     initial.ecu_speed_mps = first.ecu_speed_mps;
     initial.ecu_lateral_accel_mps2 = first.ecu_lateral_accel_mps2;
     initial.ecu_yaw_rate_radps = first.ecu_yaw_rate_radps;
@@ -196,6 +198,7 @@ fn log_ecu(row: &mut Sample, given: &EcuSensors, assist_command_nm: f64) {
     row.ecu_torsion_bar_torque_nm = given.torsion_bar_torque_nm;
     row.ecu_steering_wheel_angle_rad = given.steering_wheel_angle_rad;
     row.ecu_steering_wheel_rate_radps = given.steering_wheel_rate_radps;
+    row.ecu_column_angle_rad = given.column_angle_rad;
     row.ecu_speed_mps = given.speed_mps;
     row.ecu_lateral_accel_mps2 = given.lateral_accel_mps2;
     row.ecu_yaw_rate_radps = given.yaw_rate_radps;
@@ -220,6 +223,7 @@ pub fn sensors_of(plant: &Plant) -> EcuSensors {
         torsion_bar_torque_nm: o.torsion_bar_torque_nm,
         steering_wheel_angle_rad: s.steering.steering_wheel_angle_rad,
         steering_wheel_rate_radps: s.steering.steering_wheel_rate_radps,
+        column_angle_rad: s.steering.column_angle_rad,
         speed_mps: s.body.vx_mps,
         lateral_accel_mps2: o.lateral_accel_mps2,
         yaw_rate_radps: s.body.yaw_rate_radps,

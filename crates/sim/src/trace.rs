@@ -46,6 +46,9 @@ pub struct Sample {
     pub ecu_steering_wheel_angle_rad: f64,
     /// What the controller was given as `steering_wheel_rate_radps` (NaN at t = 0).
     pub ecu_steering_wheel_rate_radps: f64,
+    /// What the controller was given as `column_angle_rad`, the motor position sensor's column
+    /// angle (NaN at t = 0).
+    pub ecu_column_angle_rad: f64,
     /// What the controller was given as `speed_mps` (NaN at t = 0).
     pub ecu_speed_mps: f64,
     /// What the controller was given as `lateral_accel_mps2` (NaN at t = 0).
@@ -62,10 +65,11 @@ pub type Trace = Vec<Sample>;
 
 /// The ECU columns every CSV ends with: the controller's inputs as it was given them, and its
 /// command.
-const ECU_COLUMNS: [&str; 7] = [
+const ECU_COLUMNS: [&str; 8] = [
     "ecu_torsion_bar_torque_nm",
     "ecu_steering_wheel_angle_rad",
     "ecu_steering_wheel_rate_radps",
+    "ecu_column_angle_rad",
     "ecu_speed_mps",
     "ecu_lateral_accel_mps2",
     "ecu_yaw_rate_radps",
@@ -133,11 +137,12 @@ impl Sample {
         ]
     }
 
-    fn ecu_values(&self) -> [f64; 7] {
+    fn ecu_values(&self) -> [f64; 8] {
         [
             self.ecu_torsion_bar_torque_nm,
             self.ecu_steering_wheel_angle_rad,
             self.ecu_steering_wheel_rate_radps,
+            self.ecu_column_angle_rad,
             self.ecu_speed_mps,
             self.ecu_lateral_accel_mps2,
             self.ecu_yaw_rate_radps,

@@ -37,6 +37,7 @@ fn sensors(p: &Plant) -> EcuSensors {
     EcuSensors {
         torsion_bar_torque_nm: p.output().torsion_bar_torque_nm,
         steering_wheel_angle_rad: s.steering.steering_wheel_angle_rad,
+        column_angle_rad: s.steering.column_angle_rad,
         steering_wheel_rate_radps: s.steering.steering_wheel_rate_radps,
         speed_mps: s.body.vx_mps,
         lateral_accel_mps2: p.output().lateral_accel_mps2,

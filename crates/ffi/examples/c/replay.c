@@ -4,9 +4,9 @@
  *
  * VEHICLE is a preset (paper, paper-as-printed, rav4-2017) whose default calibration is used;
  * STYLE is 0 aggressive, 1 normal, 2 conservative. INPUTS.csv has a header line and one row per
- * 1 ms step with the six inputs in SteerfeelInput order (the simulator's ecu_ columns):
- *   torsion_bar_torque_nm,steering_wheel_angle_rad,steering_wheel_rate_radps,speed_mps,
- *   lateral_accel_mps2,yaw_rate_radps
+ * 1 ms step with the seven inputs in SteerfeelInput order (the simulator's ecu_ columns):
+ *   torsion_bar_torque_nm,steering_wheel_angle_rad,steering_wheel_rate_radps,column_angle_rad,
+ *   speed_mps,lateral_accel_mps2,yaw_rate_radps
  * Prints one line per step: the assist command (Nm, %.17g, exact round trip), the call status and
  * the controller status. Exits non-zero with the library's error text on any failure. */
 #include "steerfeel.h"
@@ -69,10 +69,11 @@ int main(int argc, char **argv) {
     input.style = style;
     SteerfeelOutput output;
     while (fgets(line, sizeof line, in)) {
-        int n = sscanf(line, "%lf,%lf,%lf,%lf,%lf,%lf", &input.torsion_bar_torque_nm,
+        int n = sscanf(line, "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &input.torsion_bar_torque_nm,
                        &input.steering_wheel_angle_rad, &input.steering_wheel_rate_radps,
-                       &input.speed_mps, &input.lateral_accel_mps2, &input.yaw_rate_radps);
-        if (n != 6) { fprintf(stderr, "replay: bad row: %s", line); return 1; }
+                       &input.column_angle_rad, &input.speed_mps, &input.lateral_accel_mps2,
+                       &input.yaw_rate_radps);
+        if (n != 7) { fprintf(stderr, "replay: bad row: %s", line); return 1; }
         status = steerfeel_controller_step(controller, &input, &output);
         /* INPUT_FAULT still writes a valid (ramping-to-zero) output. */
         if (status != STEERFEEL_STATUS_OK && status != STEERFEEL_STATUS_INPUT_FAULT)

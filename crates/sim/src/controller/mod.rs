@@ -21,6 +21,8 @@ pub struct EcuSensors {
     pub steering_wheel_angle_rad: f64,
     /// Steering-wheel rate.
     pub steering_wheel_rate_radps: f64,
+    /// Column angle from the assist motor's position sensor, referred to the steering wheel.
+    pub column_angle_rad: f64,
     /// Vehicle speed.
     pub speed_mps: f64,
     /// Lateral acceleration.

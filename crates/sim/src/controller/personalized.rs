@@ -52,6 +52,7 @@ pub fn step_input(sensors: &EcuSensors, style: Style) -> StepInput {
         torsion_bar_torque_nm: sensors.torsion_bar_torque_nm,
         steering_wheel_angle_rad: sensors.steering_wheel_angle_rad,
         steering_wheel_rate_radps: sensors.steering_wheel_rate_radps,
+        column_angle_rad: sensors.column_angle_rad,
         speed_mps: sensors.speed_mps,
         lateral_accel_mps2: sensors.lateral_accel_mps2,
         yaw_rate_radps: sensors.yaw_rate_radps,

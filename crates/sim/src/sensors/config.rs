@@ -21,6 +21,9 @@ pub struct AngleSensorConfig {
     pub angle_resolution_rad: f64,
     /// Rate resolution (LSB).
     pub rate_resolution_radps: f64,
+    /// Resolution of the column angle from the assist motor's position sensor, referred to the
+    /// steering wheel (motor angle step over the gear ratio), rad.
+    pub column_angle_resolution_rad: f64,
 }
 
 /// One chassis signal on the vehicle bus: measured (bias, noise, quantization) once per bus
@@ -77,6 +80,10 @@ impl SensorConfig {
                 // Both measured on the RAV4 log (the steps of its angle and rate columns).
                 angle_resolution_rad: 0.1_f64.to_radians(),
                 rate_resolution_radps: 1.0_f64.to_radians(),
+                // A 12-bit resolver-to-digital converter (4 096 counts per electrical revolution,
+                // as the AD2S1210 in its 12-bit mode) on a 3-pole-pair assist motor, through the
+                // 18:1 worm gear: 2 pi / (4096 x 3 x 18) = 2.8e-5 rad (typical figures, assumed).
+                column_angle_resolution_rad: 2.0 * core::f64::consts::PI / (4096.0 * 3.0 * 18.0),
             },
             speed: ChassisSignalConfig {
                 resolution: 0.01 / 3.6,
@@ -134,6 +141,10 @@ impl SensorConfig {
             (
                 "angle.rate_resolution_radps",
                 self.angle.rate_resolution_radps,
+            ),
+            (
+                "angle.column_angle_resolution_rad",
+                self.angle.column_angle_resolution_rad,
             ),
             ("speed.resolution", self.speed.resolution),
             ("speed.noise_rms", self.speed.noise_rms),

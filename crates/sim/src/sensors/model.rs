@@ -74,6 +74,7 @@ impl SensorModel {
                 truth.steering_wheel_rate_radps,
                 c.angle.rate_resolution_radps,
             ),
+            column_angle_rad: quantize(truth.column_angle_rad, c.angle.column_angle_resolution_rad),
             speed_mps: self.speed.read(step, truth.speed_mps, &mut self.rng),
             lateral_accel_mps2: self.lateral_accel.read(
                 step,
