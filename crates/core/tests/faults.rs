@@ -181,3 +181,54 @@ fn fault_mid_corner_ramps_out_and_recovery_ramps_back_without_a_spike() {
     }
     assert!(saw_recovering);
 }
+
+/// After a fault clears, the position reference restarts from the signal the position loop feeds
+/// back (the column angle), not from the steering-wheel angle: under load the two are a torsion-bar
+/// twist apart (here 3 Nm / 143 Nm/rad = 0.021 rad), and restarting from the wheel would step the
+/// loop's error by that much.
+#[test]
+fn recovery_restarts_the_reference_from_the_fed_back_column_angle() {
+    let cfg = config();
+    let mut state = ControllerState::new(&cfg);
+    let twist = 3.0 / 143.0;
+    let good = StepInput {
+        torsion_bar_torque_nm: 3.0,
+        steering_wheel_angle_rad: 0.3 + twist,
+        column_angle_rad: 0.3,
+        steering_wheel_rate_radps: 0.0,
+        speed_mps: 15.0,
+        lateral_accel_mps2: 1.0,
+        yaw_rate_radps: 1.0 / 15.0,
+        style: Style::Normal,
+    };
+    for _ in 0..200 {
+        step(&cfg, &mut state, &good);
+    }
+    let bad = StepInput {
+        torsion_bar_torque_nm: f64::NAN,
+        ..good
+    };
+    step(&cfg, &mut state, &bad);
+    let mut first = None;
+    for _ in 0..1000 {
+        let out = step(&cfg, &mut state, &good);
+        if out.status != Status::Recovering && !matches!(out.status, Status::Fault(_)) {
+            first = Some(out);
+            break;
+        }
+    }
+    let out = first.expect("the controller recovers");
+    // The first controlled step's reference has moved from the column angle by at most one step
+    // of the reference shaping (its acceleration limit times dt^2, 0.2 mrad), a hundredth of the
+    // twist that a restart from the steering-wheel angle would step it by.
+    let one_step =
+        cfg.calibration().position_loop.reference_accel_limit_radps2 * cfg.dt_s() * cfg.dt_s();
+    let moved = (out.position_reference_rad - good.column_angle_rad).abs();
+    assert!(
+        moved <= one_step * (1.0 + 1e-9) && one_step < 0.02 * twist,
+        "reference {} vs column {} (one step {one_step})",
+        out.position_reference_rad,
+        good.column_angle_rad
+    );
+    assert_eq!(out.measured_position_rad, good.column_angle_rad);
+}
