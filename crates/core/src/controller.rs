@@ -262,11 +262,14 @@ fn step_core<T: PositionTracker>(
     let target_angle = vl.target_angle_rad;
 
     // Return-to-center shapes the position reference.
+    // It reads the column angle: its trajectory is a position reference, in the column-angle
+    // space the position loop closes in, and it is never farther from center than the wheel's
+    // own position; the steering-wheel angle's 0.1 deg steps would step it.
     let rtc = return_to_center::update(
         &cal.return_to_center,
         &mut state.rtc,
         hand,
-        theta,
+        input.column_angle_rad,
         hyst.acceleration_radps2,
         v,
         state.reference_rad,
