@@ -4,6 +4,7 @@
 use crate::controller::{EcuSensors, EpsController, FeelSignals};
 use crate::driver::{Driver, DriverObservation};
 use crate::metrics::felt_torque::{FeltTorqueMeter, FeltTorqueMetrics};
+use crate::metrics::target_feel::{AchievedMotion, TargetFeel};
 use crate::plant::{Plant, PlantInput};
 pub use crate::scenario::SpeedControl;
 use crate::sensors::SensorModel;
@@ -127,9 +128,25 @@ impl<'a> ClosedLoop<'a> {
             first.assist_torque_nm,
         );
         trace.push(first);
+        let mut target = self
+            .controller
+            .target_feel()
+            .map(|(calibration, _)| TargetFeel::new(calibration, STEP_S));
         for i in 0..steps {
             let row = self.step(options.speed_control);
             meter.record(row.time_s, row.torsion_bar_torque_nm, row.assist_torque_nm);
+            if let (Some(t), Some((_, style))) = (target.as_mut(), self.controller.target_feel()) {
+                let prescribed = t.prescribed_nm(
+                    style,
+                    &AchievedMotion {
+                        steering_wheel_angle_rad: row.steering_wheel_angle_rad,
+                        steering_wheel_rate_radps: row.steering_wheel_rate_radps,
+                        speed_mps: row.speed_mps,
+                        lateral_accel_mps2: row.lateral_accel_mps2,
+                    },
+                );
+                meter.record_feel(row.time_s, row.torsion_bar_torque_nm, prescribed);
+            }
             if i == 0 {
                 first_computed(&mut trace[0], &row);
             }

@@ -3,6 +3,7 @@
 
 mod common;
 mod feel;
+mod feel_quality;
 mod metrics;
 mod mpc;
 mod recognition;
@@ -74,6 +75,7 @@ pub fn build(inputs: &PageInputs<'_>) -> Report {
     recognition::recognition_section(&mut r, summary, offline, online);
     feel::feel_map_section(&mut r);
     feel::feel_sections(&mut r, runs);
+    feel_quality::feel_quality_section(&mut r, runs);
     mpc::mpc_section(&mut r, runs, compare);
     return_to_center::return_section(&mut r, config, runs);
     tuning::tuning_section(&mut r, summary, margins);

@@ -69,6 +69,11 @@ pub trait EpsController {
     fn name(&self) -> &str;
     /// One step.
     fn step(&mut self, sensors: &EcuSensors) -> EcuOutput;
+    /// The calibration whose feel maps this controller aims at, and the style it aims at now;
+    /// `None` for a controller without a target feel (the baseline).
+    fn target_feel(&self) -> Option<(&steerfeel_core::Calibration, steerfeel_core::Style)> {
+        None
+    }
 }
 
 /// No assist at all (an unassisted rack), for physics checks.

@@ -211,4 +211,8 @@ impl EpsController for PersonalizedController {
             signals: feel_signals(&out),
         }
     }
+
+    fn target_feel(&self) -> Option<(&Calibration, Style)> {
+        Some((self.config.calibration(), self.style))
+    }
 }

@@ -167,4 +167,8 @@ impl EpsController for PersonalizedMpcController {
             signals: feel_signals(&out),
         }
     }
+
+    fn target_feel(&self) -> Option<(&steerfeel_core::Calibration, steerfeel_core::Style)> {
+        self.core.target_feel()
+    }
 }

@@ -75,6 +75,10 @@ impl EpsController for RecognizingController {
         "personalized-recognizing"
     }
 
+    fn target_feel(&self) -> Option<(&steerfeel_core::Calibration, steerfeel_core::Style)> {
+        self.controller.target_feel()
+    }
+
     fn step(&mut self, sensors: &EcuSensors) -> EcuOutput {
         let rec = update(
             &self.config,

@@ -78,6 +78,10 @@ impl<C: EpsController> EpsController for Timed<C> {
         self.durations_ns.push(t0.elapsed().as_nanos() as u64);
         out
     }
+
+    fn target_feel(&self) -> Option<(&steerfeel_core::Calibration, steerfeel_core::Style)> {
+        self.inner.target_feel()
+    }
 }
 
 #[cfg(test)]

@@ -23,6 +23,12 @@ pub struct FeltTorqueMetrics {
     pub assist_rate_max_nm_per_s: f64,
     /// Largest |torsion-bar torque| over the whole run, Nm.
     pub peak_driver_torque_nm: f64,
+    /// RMS of the torsion-bar torque minus the torque the controller's target feel prescribes for
+    /// the motion achieved (the style's map inverse plus the designed hysteresis,
+    /// [`crate::metrics::target_feel`]), after [`RIPPLE_SETTLE_S`], over the steps where the map
+    /// prescribes one, Nm; `None` (left out of the JSON) for a controller without a target feel.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feel_torque_error_rms_nm: Option<f64>,
 }
 
 /// Second-order Butterworth high-pass by the bilinear transform, pre-warped so its -3 dB point
@@ -85,6 +91,9 @@ pub struct FeltTorqueMeter {
     count: u64,
     rate_max_nm_per_s: f64,
     peak_nm: f64,
+    feel_error_sum_sq_nm2: f64,
+    feel_error_count: u64,
+    has_target_feel: bool,
 }
 
 impl FeltTorqueMeter {
@@ -98,6 +107,27 @@ impl FeltTorqueMeter {
             count: 0,
             rate_max_nm_per_s: 0.0,
             peak_nm: 0.0,
+            feel_error_sum_sq_nm2: 0.0,
+            feel_error_count: 0,
+            has_target_feel: false,
+        }
+    }
+
+    /// One sample of the felt torque against the target feel's prescription (`None` where the map
+    /// prescribes none); from the first call on, the metrics carry the feel error.
+    pub fn record_feel(
+        &mut self,
+        time_s: f64,
+        torsion_bar_torque_nm: f64,
+        prescribed_nm: Option<f64>,
+    ) {
+        self.has_target_feel = true;
+        if let Some(p) = prescribed_nm {
+            let e = torsion_bar_torque_nm - p;
+            if time_s >= RIPPLE_SETTLE_S && e.is_finite() {
+                self.feel_error_sum_sq_nm2 += e * e;
+                self.feel_error_count += 1;
+            }
         }
     }
 
@@ -134,6 +164,8 @@ impl FeltTorqueMeter {
             },
             assist_rate_max_nm_per_s: self.rate_max_nm_per_s,
             peak_driver_torque_nm: self.peak_nm,
+            feel_torque_error_rms_nm: (self.has_target_feel && self.feel_error_count > 0)
+                .then(|| (self.feel_error_sum_sq_nm2 / self.feel_error_count as f64).sqrt()),
         }
     }
 }

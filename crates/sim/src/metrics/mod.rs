@@ -16,6 +16,7 @@ pub mod return_to_center;
 pub mod signal;
 pub mod sine_steer;
 pub mod static_steering;
+pub mod target_feel;
 pub mod tracking;
 
 pub use brake_in_turn::BrakeInTurnMetrics;

@@ -1,0 +1,155 @@
+//! `feel_torque_error_rms_nm` measures what it says: in the on-center weave on the default plant,
+//! the torque each personalized style makes the driver feel follows that style's own target feel
+//! (map inverse plus designed hysteresis) more closely than either other style's, and the baseline,
+//! which has no target feel, reports none. The errors are recomputed here from the 1 kHz trace
+//! with `TargetFeel` for every map, independently of the meter inside the run.
+
+use steerfeel_core::{Calibration, Style};
+use steerfeel_sim::controller::personalized::PersonalizedController;
+use steerfeel_sim::controller::{BaselineController, EpsController};
+use steerfeel_sim::driver::style_params::StyleParams;
+use steerfeel_sim::eps::EpsParams;
+use steerfeel_sim::metrics::target_feel::{AchievedMotion, TargetFeel};
+use steerfeel_sim::plant::PlantConfig;
+use steerfeel_sim::runner::{driver_context, run_scenario, RunResult, RunSpec};
+use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
+use steerfeel_sim::sensors::SensorConfig;
+use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
+
+fn plant() -> PlantConfig {
+    PlantConfig {
+        vehicle: VehicleParams::paper(),
+        eps: EpsParams::default(),
+        road: RoadSurface { mu: 1.0 },
+    }
+}
+
+fn run(controller: &mut dyn EpsController) -> RunResult {
+    let p = plant();
+    let style = StyleParams::typical(Style::Normal);
+    let scenario = standard_scenario(
+        ScenarioKind::OnCenter,
+        &driver_context(&p.vehicle),
+        &style,
+        None,
+    )
+    .unwrap_or_else(|e| panic!("scenario: {e}"));
+    let spec = RunSpec {
+        scenario,
+        plant: p,
+        style,
+        seed: 1,
+        sensors: SensorConfig::default(),
+        log_rate_hz: 1000.0,
+    };
+    run_scenario(&spec, controller).unwrap_or_else(|e| panic!("run: {e}"))
+}
+
+/// RMS of torsion-bar torque minus `style`'s prescription over the trace after 0.5 s.
+fn error_against(calibration: &Calibration, style: Style, r: &RunResult) -> f64 {
+    let mut target = TargetFeel::new(calibration, 0.001);
+    let (mut sum, mut n) = (0.0, 0u64);
+    for s in &r.trace[1..] {
+        let p = target.prescribed_nm(
+            style,
+            &AchievedMotion {
+                steering_wheel_angle_rad: s.steering_wheel_angle_rad,
+                steering_wheel_rate_radps: s.steering_wheel_rate_radps,
+                speed_mps: s.speed_mps,
+                lateral_accel_mps2: s.lateral_accel_mps2,
+            },
+        );
+        if let Some(p) = p {
+            if s.time_s >= 0.5 {
+                sum += (s.torsion_bar_torque_nm - p).powi(2);
+                n += 1;
+            }
+        }
+    }
+    (sum / n as f64).sqrt()
+}
+
+#[test]
+fn each_style_feels_closest_to_its_own_target_and_the_baseline_has_none() {
+    let cal = Calibration::for_vehicle(
+        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
+    );
+    let mut lines = Vec::new();
+    let mut failures = Vec::new();
+    for style in Style::ALL {
+        let mut c = PersonalizedController::new(&cal, style).unwrap_or_else(|e| panic!("{e}"));
+        let r = run(&mut c);
+        let metered = r
+            .metrics
+            .felt_torque
+            .and_then(|f| f.feel_torque_error_rms_nm)
+            .unwrap_or_else(|| panic!("{style:?}: a personalized run reports its feel error"));
+        let errors: Vec<f64> = Style::ALL
+            .iter()
+            .map(|&s| error_against(&cal, s, &r))
+            .collect();
+        let own = errors[style.index()];
+        // The meter in the run and the recomputation agree (same signals, same model).
+        if (metered - own).abs() > 1e-9 * own.max(1.0) {
+            failures.push(format!("{style:?}: metered {metered} vs recomputed {own}"));
+        }
+        for (other, e) in Style::ALL.iter().zip(&errors) {
+            if *other != style && own.partial_cmp(e) != Some(std::cmp::Ordering::Less) {
+                failures.push(format!(
+                    "{style:?}: error against its own map {own:.3} Nm, against {other:?}'s {e:.3}"
+                ));
+            }
+        }
+        lines.push(format!(
+            "{style:?}: {errors:.3?} (aggressive, normal, conservative maps)"
+        ));
+    }
+    println!("{}", lines.join("\n"));
+    let base = run(&mut BaselineController::default());
+    assert_eq!(
+        base.metrics
+            .felt_torque
+            .and_then(|f| f.feel_torque_error_rms_nm),
+        None,
+        "the baseline has no target feel"
+    );
+    assert!(failures.is_empty(), "{failures:#?}\n{}", lines.join("\n"));
+}
+
+/// Issue 10's bar: `feel_torque_error_rms_nm` at most 0.5 Nm in on-center and lane change on dry,
+/// every style. Missed today (on-center 0.65 / 0.53 / 0.44 Nm, lane change 3.3 / 3.3 / 3.6 Nm for
+/// aggressive / normal / conservative); kept as written, not loosened.
+#[test]
+#[ignore = "missed: the lane change's felt torque is 3.3-3.6 Nm RMS off the target feel (crates/core/README.md)"]
+fn feel_torque_error_is_within_half_a_newton_metre_on_dry() {
+    let cal = Calibration::for_vehicle(
+        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
+    );
+    let mut failures = Vec::new();
+    for kind in [ScenarioKind::OnCenter, ScenarioKind::Dlc] {
+        for style in Style::ALL {
+            let p = plant();
+            let driver = StyleParams::typical(Style::Normal);
+            let spec = RunSpec {
+                scenario: standard_scenario(kind, &driver_context(&p.vehicle), &driver, None)
+                    .unwrap_or_else(|e| panic!("scenario: {e}")),
+                plant: p,
+                style: driver,
+                seed: 1,
+                sensors: SensorConfig::default(),
+                log_rate_hz: 10.0,
+            };
+            let mut c = PersonalizedController::new(&cal, style).unwrap_or_else(|e| panic!("{e}"));
+            let r = run_scenario(&spec, &mut c).unwrap_or_else(|e| panic!("run: {e}"));
+            let e = r
+                .metrics
+                .felt_torque
+                .and_then(|f| f.feel_torque_error_rms_nm)
+                .unwrap_or(f64::NAN);
+            if e.is_nan() || e > 0.5 {
+                failures.push(format!("{kind:?} {style:?}: {e:.3} Nm"));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
