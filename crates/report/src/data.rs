@@ -162,35 +162,61 @@ pub(crate) fn count_outside(points: &[(f64, f64)], x: (f64, f64), y: (f64, f64))
         .count()
 }
 
-/// Drops points that land less than a pixel from the last kept point, in both directions. A
-/// 1 kHz trace of 10 s has 10 000 points for some 800 pixel columns; thinning keeps the SVG small
-/// while the drawn line stays within a pixel of the full one (the backends round to whole pixels
-/// anyway). The first and last points are always kept.
+/// Largest distance, in pixels, of a dropped point from the thinned line.
+pub(crate) const THIN_TOLERANCE_PX: f64 = 0.25;
+
+/// Simplifies a polyline in pixel space (Ramer-Douglas-Peucker): every dropped point lies within
+/// [`THIN_TOLERANCE_PX`] of the segment between the kept points around it. A 1 kHz trace of 10 s
+/// has 10 000 points for some 800 pixel columns; keeping only the vertices the shape needs keeps
+/// the SVG small, and it keeps a smooth curve smooth: the backends round every vertex to a whole
+/// pixel, so a vertex every pixel drew a gentle slope as a staircase of one-pixel jogs, while a
+/// few long segments draw it straight. The first and last points are always kept.
 pub(crate) fn thin(
     points: &[(f64, f64)],
     x_units_per_px: f64,
     y_units_per_px: f64,
 ) -> Vec<(f64, f64)> {
-    let (Some(&first), Some(&last)) = (points.first(), points.last()) else {
-        return Vec::new();
-    };
-    if !(x_units_per_px > 0.0 && y_units_per_px > 0.0) {
+    if points.len() <= 2 || !(x_units_per_px > 0.0 && y_units_per_px > 0.0) {
         return points.to_vec();
     }
-    let mut kept = vec![first];
-    let mut anchor = first;
-    for &p in &points[1..points.len() - 1] {
-        let dx = ((p.0 - anchor.0) / x_units_per_px).abs();
-        let dy = ((p.1 - anchor.1) / y_units_per_px).abs();
-        if dx >= 1.0 || dy >= 1.0 {
-            kept.push(p);
-            anchor = p;
+    let px = |p: (f64, f64)| (p.0 / x_units_per_px, p.1 / y_units_per_px);
+    let mut keep = vec![false; points.len()];
+    keep[0] = true;
+    keep[points.len() - 1] = true;
+    let mut stack = vec![(0usize, points.len() - 1)];
+    while let Some((a, b)) = stack.pop() {
+        if b <= a + 1 {
+            continue;
+        }
+        let (pa, pb) = (px(points[a]), px(points[b]));
+        let (dx, dy) = (pb.0 - pa.0, pb.1 - pa.1);
+        let len2 = dx * dx + dy * dy;
+        let mut worst = (0.0, a);
+        for (k, &p) in points.iter().enumerate().take(b).skip(a + 1) {
+            let q = px(p);
+            // Distance to the segment (to its nearer end beyond either end).
+            let t = if len2 > 0.0 {
+                (((q.0 - pa.0) * dx + (q.1 - pa.1) * dy) / len2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let (ex, ey) = (q.0 - (pa.0 + t * dx), q.1 - (pa.1 + t * dy));
+            let d = (ex * ex + ey * ey).sqrt();
+            if d > worst.0 {
+                worst = (d, k);
+            }
+        }
+        if worst.0 > THIN_TOLERANCE_PX {
+            keep[worst.1] = true;
+            stack.push((a, worst.1));
+            stack.push((worst.1, b));
         }
     }
-    if points.len() > 1 {
-        kept.push(last);
-    }
-    kept
+    points
+        .iter()
+        .zip(&keep)
+        .filter_map(|(p, &k)| k.then_some(*p))
+        .collect()
 }
 
 /// Decimal places for the tick labels plotters puts on `[lo, hi]` with at most `max_ticks`
@@ -249,8 +275,26 @@ mod tests {
         assert_eq!(runs, vec![vec![(0.0, 0.0)], vec![(2.0, 2.0), (3.0, 3.0)]]);
     }
 
+    /// Distance in pixels from `p` to the polyline through `kept` (x increasing).
+    fn distance_px(p: (f64, f64), kept: &[(f64, f64)], xpp: f64, ypp: f64) -> f64 {
+        kept.windows(2)
+            .map(|w| {
+                let (a, b) = ((w[0].0 / xpp, w[0].1 / ypp), (w[1].0 / xpp, w[1].1 / ypp));
+                let q = (p.0 / xpp, p.1 / ypp);
+                let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+                let len2 = dx * dx + dy * dy;
+                let t = if len2 > 0.0 {
+                    (((q.0 - a.0) * dx + (q.1 - a.1) * dy) / len2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                ((q.0 - a.0 - t * dx).powi(2) + (q.1 - a.1 - t * dy).powi(2)).sqrt()
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
     #[test]
-    fn thinning_keeps_the_line_within_a_pixel() {
+    fn thinning_keeps_the_line_within_a_quarter_pixel_with_few_vertices() {
         // A sine sampled at 10 kHz over 1 s on an 800 x 400 px plot.
         let n = 10_000;
         let pts: Vec<(f64, f64)> = (0..n)
@@ -261,23 +305,20 @@ mod tests {
             .collect();
         let (xpp, ypp) = (1.0 / 800.0, 2.0 / 400.0);
         let kept = thin(&pts, xpp, ypp);
-        assert!(kept.len() < n / 5, "kept {} of {n}", kept.len());
+        // A sine over 800 px needs a few dozen chords at a quarter pixel, not one per pixel.
+        assert!(kept.len() < 100, "kept {} of {n}", kept.len());
         assert_eq!(kept.first(), pts.first());
         assert_eq!(kept.last(), pts.last());
-        // Every dropped point lies within one pixel of the polyline through the kept points
-        // (checked against the nearest kept vertex, a stricter test).
-        let mut k = 0;
-        for p in &pts {
-            while k + 1 < kept.len() && kept[k + 1].0 <= p.0 {
-                k += 1;
-            }
-            let d = |q: (f64, f64)| ((p.0 - q.0) / xpp).abs().max(((p.1 - q.1) / ypp).abs());
-            let near = d(kept[k]).min(kept.get(k + 1).map_or(f64::INFINITY, |&q| d(q)));
+        for p in pts.iter().step_by(7) {
+            let d = distance_px(*p, &kept, xpp, ypp);
             assert!(
-                near <= 1.0,
-                "point {p:?} is {near} px from the thinned line"
+                d <= THIN_TOLERANCE_PX + 1e-9,
+                "point {p:?} is {d} px from the thinned line"
             );
         }
+        // A straight line keeps its two ends only: no vertex to round into a jog.
+        let line: Vec<(f64, f64)> = (0..241).map(|i| (i as f64, 0.3 * i as f64)).collect();
+        assert_eq!(thin(&line, 0.3, 0.3), vec![line[0], line[240]]);
     }
 
     #[test]
