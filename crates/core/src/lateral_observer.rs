@@ -7,7 +7,8 @@
 //!                                   the low-passed a_y and r that the ECU reads
 //! dv_y/dt = -(C_f + C_r)/(m u) v_y - ((l_f C_f - l_r C_r)/(m u) + u) r + C_f/m delta + d_a
 //! dr/dt   = -(l_f C_f - l_r C_r)/(I_z u) v_y - (l_f^2 C_f + l_r^2 C_r)/(I_z u) r + l_f C_f/I_z delta + d_r
-//! dd_a/dt, dd_r/dt = white noise  (random walks: the tire forces' error against the linear model)
+//! dd_a/dt = white noise, dd_r/dt = -d_r / T_r + white noise   (the tire forces' error against
+//!                                   the linear model: a random walk and a Gauss-Markov process)
 //! a_y = dv_y/dt + u r             (with d_a; the observer's output)
 //! dz_a/dt = (a_y - z_a) / tau,  dz_r/dt = (r - z_r) / tau   (measured: z_a, z_r)
 //! delta = theta / i_s             (the road-wheel angle from the estimated steering-wheel angle)
@@ -69,8 +70,13 @@ pub struct LateralObserverCalibration {
     pub frame_period_s: f64,
     /// Random-walk intensity of the lateral model error d_a, m/s^2 per sqrt(s).
     pub lateral_error_rate_mps2_per_sqrt_s: f64,
-    /// Random-walk intensity of the yaw model error d_r, rad/s^2 per sqrt(s).
+    /// Driving-noise intensity of the yaw model error d_r, rad/s^2 per sqrt(s).
     pub yaw_error_rate_radps2_per_sqrt_s: f64,
+    /// Correlation time of the yaw model error d_r, s: it is a first-order Gauss-Markov process,
+    /// not a random walk, because in a steady turn a_y = u r, so the two measurements pin down only
+    /// one steady model error; with two random walks one combination would be unobservable and its
+    /// covariance would grow without bound (no steady-state Kalman gain exists).
+    pub yaw_error_time_constant_s: f64,
     /// Process noise of the lateral-velocity equation, m/s^2 per sqrt(s) (unmodelled transients).
     pub lateral_velocity_noise_mps2_per_sqrt_s: f64,
     /// Process noise of the yaw-rate equation, rad/s^2 per sqrt(s).
@@ -105,6 +111,7 @@ impl LateralObserverCalibration {
             frame_period_s: 0.02,
             lateral_error_rate_mps2_per_sqrt_s: 0.1,
             yaw_error_rate_radps2_per_sqrt_s: 0.1,
+            yaw_error_time_constant_s: 1.0,
             lateral_velocity_noise_mps2_per_sqrt_s: 0.05,
             yaw_rate_process_noise_radps2_per_sqrt_s: 0.005,
             measurement_filter_s: 0.2,
@@ -119,7 +126,8 @@ impl LateralObserverCalibration {
         check_fields!(f, self,
             positive: mass_kg, yaw_inertia_kg_m2, cg_to_front_axle_m, cg_to_rear_axle_m,
                 front_cornering_stiffness_n_per_rad, rear_cornering_stiffness_n_per_rad,
-                lateral_accel_noise_mps2, yaw_rate_noise_radps, frame_period_s;
+                lateral_accel_noise_mps2, yaw_rate_noise_radps, frame_period_s,
+                yaw_error_time_constant_s;
             non_negative: lateral_error_rate_mps2_per_sqrt_s, yaw_error_rate_radps2_per_sqrt_s,
                 lateral_velocity_noise_mps2_per_sqrt_s, yaw_rate_process_noise_radps2_per_sqrt_s,
                 measurement_filter_s, measurement_delay_s;
@@ -169,12 +177,13 @@ fn model(c: &LateralObserverCalibration, u: f64, tau: f64) -> (Square, State, Ou
     let a22 = -(lf * lf * cf + lr * lr * cr) / (iz * u);
     let d = cf / m;
     let w = 1.0 / tau;
+    let m_r = 1.0 / c.yaw_error_time_constant_s;
     #[rustfmt::skip]
     let a = Square::from_row_slice(&[
         a11,     a12 - u, 1.0,   0.0, 0.0, 0.0,
         a21,     a22,     0.0,   1.0, 0.0, 0.0,
         0.0,     0.0,     0.0,   0.0, 0.0, 0.0,
-        0.0,     0.0,     0.0,   0.0, 0.0, 0.0,
+        0.0,     0.0,     0.0,   -m_r, 0.0, 0.0,
         w * a11, w * a12, w,     0.0, -w,  0.0,
         0.0,     w,       0.0,   0.0, 0.0, -w,
     ]);
@@ -250,30 +259,87 @@ impl ObserverGains {
     }
 }
 
-fn steady_state_gain(c: &LateralObserverCalibration, u: f64, tau: f64, dt: f64) -> Gain {
+/// The discrete filtering problem at speed `u`: (F, H, Q, R).
+fn discrete_problem(
+    c: &LateralObserverCalibration,
+    u: f64,
+    tau: f64,
+    dt: f64,
+) -> (Square, SMatrix<f64, 2, N>, Square, Matrix2<f64>) {
     let (a, _, _, _) = model(c, u, tau);
     let f = Square::identity() + a * dt;
-    let h = measurement();
     let mut q_diag = State::zeros();
     q_diag[0] = sq(c.lateral_velocity_noise_mps2_per_sqrt_s) * dt;
     q_diag[1] = sq(c.yaw_rate_process_noise_radps2_per_sqrt_s) * dt;
     q_diag[2] = sq(c.lateral_error_rate_mps2_per_sqrt_s) * dt;
     q_diag[3] = sq(c.yaw_error_rate_radps2_per_sqrt_s) * dt;
-    let q = Square::from_diagonal(&q_diag);
     // A held frame used at every period counts as frame/period independent samples.
     let frames = libm::fmax(c.frame_period_s / dt, 1.0);
     let r = Matrix2::from_diagonal(&Vector2::new(
         sq(c.lateral_accel_noise_mps2) * frames,
         sq(c.yaw_rate_noise_radps) * frames,
     ));
+    (f, measurement(), Square::from_diagonal(&q_diag), r)
+}
+
+/// The Kalman gain `P H' (H P H' + R)^-1` of a predicted covariance `P`.
+fn gain_of(p: &Square, h: &SMatrix<f64, 2, N>, r: &Matrix2<f64>) -> Option<Gain> {
+    let s = h * p * h.transpose() + r;
+    s.try_inverse().map(|s_inv| p * h.transpose() * s_inv)
+}
+
+/// Most doublings: each doubles the horizon, so 64 is far beyond any convergence.
+const MAX_DOUBLINGS: usize = 64;
+
+/// The steady-state gain, from the doubling's covariance ([`doubled_covariance`]), or from the
+/// recursion if the doubling cannot finish.
+fn steady_state_gain(c: &LateralObserverCalibration, u: f64, tau: f64, dt: f64) -> Gain {
+    let (_, h, _, r) = discrete_problem(c, u, tau, dt);
+    doubled_covariance(c, u, tau, dt)
+        .and_then(|p| gain_of(&p, &h, &r))
+        .unwrap_or_else(|| iterated_gain(c, u, tau, dt))
+}
+
+/// The steady predicted covariance from the structure-preserving doubling algorithm on the
+/// filtering Riccati equation `P = F P F' - F P H' (H P H' + R)^-1 H P F' + Q` (the control form
+/// with A = F', B = H'): `A <- A W^-1 A`, `G <- G + A W^-1 G A'`, `X <- X + A' X W^-1 A`,
+/// `W = I + G X`, from `A = F'`, `G = H' R^-1 H`, `X = Q`. `X` converges to `P` in a few dozen
+/// doublings instead of the recursion's thousands of steps. `None` if a step cannot be taken or it
+/// does not converge.
+fn doubled_covariance(c: &LateralObserverCalibration, u: f64, tau: f64, dt: f64) -> Option<Square> {
+    let (f, h, q, r) = discrete_problem(c, u, tau, dt);
+    let r_inv = r.try_inverse()?;
+    let mut a = f.transpose();
+    let mut g = h.transpose() * r_inv * h;
+    let mut x = q;
+    for _ in 0..MAX_DOUBLINGS {
+        let w_inv = (Square::identity() + g * x).try_inverse()?;
+        let next_x = x + a.transpose() * x * w_inv * a;
+        let next_g = g + a * w_inv * g * a.transpose();
+        a = a * w_inv * a;
+        let change = (next_x - x).abs().max();
+        x = (next_x + next_x.transpose()) * 0.5;
+        g = (next_g + next_g.transpose()) * 0.5;
+        if !x.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        if change <= 1.0e-13 * x.abs().max() {
+            return Some(x);
+        }
+    }
+    None
+}
+
+/// The steady-state gain by iterating the Riccati recursion (the reference the doubling is
+/// checked against, and its fallback).
+fn iterated_gain(c: &LateralObserverCalibration, u: f64, tau: f64, dt: f64) -> Gain {
+    let (f, h, q, r) = discrete_problem(c, u, tau, dt);
     let mut p = Square::identity();
     let mut gain = Gain::zeros();
     for n in 0..MAX_ITERATIONS {
-        let s = h * p * h.transpose() + r;
-        let Some(s_inv) = s.try_inverse() else {
+        let Some(k) = gain_of(&p, &h, &r) else {
             break;
         };
-        let k = p * h.transpose() * s_inv;
         let p_post = (Square::identity() - k * h) * p;
         p = f * p_post * f.transpose() + q;
         // Symmetrize against round-off.
@@ -388,6 +454,26 @@ mod tests {
         let c = LateralObserverCalibration::for_vehicle(&VehicleParameters::paper());
         let g = ObserverGains::new(&c, DT);
         (c, g)
+    }
+
+    /// The doubling solves the Riccati equation (its residual is at round-off) and agrees with
+    /// the slowly converging recursion to the recursion's own accuracy.
+    #[test]
+    fn the_doubled_gain_solves_the_riccati_equation_and_matches_the_recursion() {
+        let c = LateralObserverCalibration::for_vehicle(&VehicleParameters::paper());
+        for u in OBSERVER_SPEEDS_MPS {
+            let tau = filter_time_constant(&c, DT);
+            let (f, h, q, r) = discrete_problem(&c, u, tau, DT);
+            let p = doubled_covariance(&c, u, tau, DT).expect("the doubling converges");
+            let k = gain_of(&p, &h, &r).expect("invertible");
+            let next = f * (Square::identity() - k * h) * p * f.transpose() + q;
+            let residual = (next - p).abs().max() / p.abs().max();
+            let i = iterated_gain(&c, u, tau, DT);
+            let off = (k - i).abs().max() / i.abs().max();
+            std::eprintln!("{u} m/s: residual {residual:.1e}, doubling vs recursion {off:.1e}");
+            assert!(residual < 1e-10, "{u} m/s: Riccati residual {residual}");
+            assert!(off < 1e-5, "{u} m/s: doubling off the recursion by {off}");
+        }
     }
 
     #[test]

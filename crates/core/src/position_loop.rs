@@ -7,8 +7,8 @@
 //! `steerfeel-mpc`). A tracker returns a *nominal position* in rad, so its output passes through the
 //! same inverse steering map, limiter and fault handling; it never commands torque directly.
 //!
-//! **Measured position.** The loop feeds back the column-angle estimate `y = theta_sw - T_tb/k_tb`,
-//! collocated with the motor, so the lightly damped steering-wheel-on-torsion-bar mode (about
+//! **Measured position.** The loop feeds back the column angle `y = theta_c` from the assist motor's
+//! position sensor (`StepInput::column_angle_rad`), collocated with the motor, so the lightly damped steering-wheel-on-torsion-bar mode (about
 //! 9.5 Hz hands off) does not sit inside the loop; feeding back `theta_sw` itself, or even its
 //! low-frequency part, makes that mode unstable (see [`crate::tuning`]). The steady twist
 //! `T_tb/k_tb` (0.4 deg per Nm) that this leaves between wheel and reference is closed out by the

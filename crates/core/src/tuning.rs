@@ -7,8 +7,9 @@
 //! **Model.** Steering wheel (with optional hand impedance) on the torsion bar, lower column with
 //! inertia, damping and the road stiffness `k_road(s)`; the assist acts through the motor lag and a
 //! delay of half a controller period (zero-order hold). The controller subtracts the measured
-//! torsion-bar torque with a lead, `T_tb + tau_c dT_tb/dt`, feeds back the column-angle estimate
-//! `y = theta_sw - T_tb/k_tb` and applies
+//! torsion-bar torque with a lead, `T_tb + tau_c dT_tb/dt`, feeds back the column angle (the model
+//! writes it `y = theta_sw - T_tb/k_tb`, which is `theta_c` less `(c_tb/k_tb)(omega_sw - omega_c)`,
+//! 0.35 ms of relative rate, from before the controller read the motor's position sensor) and applies
 //! `k_fb (kp + ki/s + kd s/(tau_d s + 1))`. Coulomb friction is left out (it is a constant torque
 //! while the wheel moves). The road stiffness is the steady one (aligning + jacking) below about
 //! `chassis_bandwidth_radps`; above it the chassis does not follow and the front tires act with their
