@@ -18,7 +18,7 @@ use crate::fault::{check_input, FaultKind, InputFault, InputField};
 use crate::feel_map::StyleBlend;
 use crate::hysteresis::{self, HysteresisState};
 pub use crate::input::StepInput;
-use crate::intensity::steering_motion_intensity;
+use crate::intensity::IntensityBlend;
 use crate::limiter::LimitDirection;
 use crate::limiter::{limit, StepLimits};
 pub use crate::output::{Status, StepOutput};
@@ -228,13 +228,10 @@ fn step_core<T: PositionTracker>(
     state.blend.advance(input.style, config.blend_rate_per_step);
     let map_target = state.blend.target_intensity(&cal.feel, intended, v);
     let target_intensity = virtual_wheel(config, state, map_target, v);
-    let intensity = steering_motion_intensity(
-        &cal.vehicle,
-        &cal.intensity,
-        theta,
-        v,
-        est.lateral_accel_mps2,
-    );
+    // One blend of angle and lateral acceleration, for the estimate the loop closes on and for
+    // the measurement the grip check reads.
+    let blend = IntensityBlend::new(&cal.vehicle, &cal.intensity, theta, v);
+    let intensity = blend.of(est.lateral_accel_mps2);
 
     // Module 2: vehicle-motion loop.
     let vl = vehicle_loop::update(
@@ -243,18 +240,12 @@ fn step_core<T: PositionTracker>(
         &VehicleLoopInput {
             target_mps2: target_intensity,
             actual_mps2: intensity,
-            measured_mps2: steering_motion_intensity(
-                &cal.vehicle,
-                &cal.intensity,
-                theta,
-                v,
-                input.lateral_accel_mps2,
-            ),
+            measured_mps2: blend.of(input.lateral_accel_mps2),
             steering_wheel_angle_rad: theta,
             speed_mps: v,
             freeze_integrator: state.rtc.activation > 0.0
                 || state.last_limited != LimitDirection::None,
-            measured_weight: crate::intensity::measured_weight(&cal.intensity, v),
+            measured_weight: blend.weight,
         },
         config.vehicle_derivative_coefficient,
         dt,

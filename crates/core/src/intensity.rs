@@ -77,6 +77,39 @@ pub(crate) fn kinematic_gain(vehicle: &VehicleCalibration, v: f64) -> f64 {
         * (vehicle.wheelbase_m + vehicle.understeer_gradient_rad_per_mps2 * v2))
 }
 
+/// The part of the steering motion intensity that does not depend on the lateral acceleration, at
+/// one angle and speed: computed once, it gives the intensity of several a_y signals (the estimate
+/// and the measurement) without repeating the blend.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IntensityBlend {
+    /// Weight of the lateral acceleration ([`measured_weight`]), 0..1.
+    pub weight: f64,
+    /// The angle's kinematic equivalent, m/s^2.
+    pub kinematic_mps2: f64,
+}
+
+impl IntensityBlend {
+    /// The blend at `steering_wheel_angle_rad` and `speed_mps`.
+    pub fn new(
+        vehicle: &VehicleCalibration,
+        cal: &IntensityCalibration,
+        steering_wheel_angle_rad: f64,
+        speed_mps: f64,
+    ) -> Self {
+        let v = libm::fabs(speed_mps);
+        let v_e = v.max(cal.kinematic_speed_mps);
+        Self {
+            weight: measured_weight(cal, v),
+            kinematic_mps2: steering_wheel_angle_rad * kinematic_gain(vehicle, v_e),
+        }
+    }
+
+    /// The intensity with lateral acceleration `lateral_accel_mps2`, m/s^2.
+    pub fn of(&self, lateral_accel_mps2: f64) -> f64 {
+        self.weight * lateral_accel_mps2 + (1.0 - self.weight) * self.kinematic_mps2
+    }
+}
+
 /// The steering motion intensity, m/s^2 (positive = left), from the measured signals.
 pub fn steering_motion_intensity(
     vehicle: &VehicleCalibration,
@@ -85,11 +118,7 @@ pub fn steering_motion_intensity(
     speed_mps: f64,
     lateral_accel_mps2: f64,
 ) -> f64 {
-    let v = libm::fabs(speed_mps);
-    let w = measured_weight(cal, v);
-    let v_e = v.max(cal.kinematic_speed_mps);
-    let a_kin = steering_wheel_angle_rad * kinematic_gain(vehicle, v_e);
-    w * lateral_accel_mps2 + (1.0 - w) * a_kin
+    IntensityBlend::new(vehicle, cal, steering_wheel_angle_rad, speed_mps).of(lateral_accel_mps2)
 }
 
 /// Steady-state intensity per steering-wheel angle at `speed_mps` (linear tire range), m/s^2 per rad:

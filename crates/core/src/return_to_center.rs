@@ -186,15 +186,16 @@ pub struct ReturnToCenterCoefficients {
     pub activation: f64,
 }
 
-/// One step. `reference_rad` is the position reference the loop used last step (where the
-/// trajectory starts when the function engages); `target_angle_rad` is the map's target angle
-/// (what the activation blends from).
+/// One step. `wheel_angle_rad` is the wheel's position in the space of the position reference (the
+/// controller passes the column angle); `reference_rad` is the position reference the loop used
+/// last step (where the trajectory starts when the function engages); `target_angle_rad` is the
+/// map's target angle (what the activation blends from).
 #[allow(clippy::too_many_arguments)]
 pub fn update(
     cal: &ReturnToCenterCalibration,
     state: &mut ReturnToCenterState,
     hand_torque_nm: f64,
-    steering_wheel_angle_rad: f64,
+    wheel_angle_rad: f64,
     steering_wheel_accel_radps2: f64,
     speed_mps: f64,
     reference_rad: f64,
@@ -206,13 +207,9 @@ pub fn update(
     state.torque_filtered_nm += torque_coefficient * (hand_torque_nm - state.torque_filtered_nm);
     let t = state.torque_filtered_nm;
     // Positive when the driver pushes away from center.
-    let outward = if steering_wheel_angle_rad >= 0.0 {
-        t
-    } else {
-        -t
-    };
+    let outward = if wheel_angle_rad >= 0.0 { t } else { -t };
     let returning_actively = outward < -cal.active_return_torque_nm;
-    let outward_accel = if steering_wheel_angle_rad >= 0.0 {
+    let outward_accel = if wheel_angle_rad >= 0.0 {
         steering_wheel_accel_radps2
     } else {
         -steering_wheel_accel_radps2
@@ -277,13 +274,12 @@ pub fn update(
     };
     // A wheel the driver brings back faster than the trajectory is never held back: the desired
     // position is never farther from center than the wheel itself (on the same side).
-    state.desired_angle_rad = if steering_wheel_angle_rad * next > 0.0
-        && libm::fabs(steering_wheel_angle_rad) < libm::fabs(next)
-    {
-        steering_wheel_angle_rad
-    } else {
-        next
-    };
+    state.desired_angle_rad =
+        if wheel_angle_rad * next > 0.0 && libm::fabs(wheel_angle_rad) < libm::fabs(next) {
+            wheel_angle_rad
+        } else {
+            next
+        };
     ReturnToCenterOutput {
         activation: state.activation,
         desired_angle_rad: state.desired_angle_rad,
