@@ -89,5 +89,6 @@ fn vehicle_info_json_has_the_load_transfer_figures() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["cg_height_m"].as_f64(), Some(0.55));
     assert_eq!(v["track_width_m"].as_f64(), Some(1.58));
-    assert_eq!(v["tire_force_model"], "static");
+    // The default plant is the realistic one: load transfer and combined slip.
+    assert_eq!(v["tire_force_model"], "combined");
 }

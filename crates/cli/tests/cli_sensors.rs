@@ -170,17 +170,18 @@ fn the_plant_switch_sets_every_realism_and_a_flag_overrides_its_part() {
             .fold(0.0, f64::max)
     };
     let args = ["--scenario", "on-center", "--speed-kph", "60"];
-    // Realistic: the ECU's yaw rate is measured (quantized, noisy, biased), not the state.
+    // Realistic: the ECU's yaw rate is measured (quantized, noisy, biased), not the state; and
+    // it is, byte for byte, the run that names no plant.
     let (h, rows) = simulate_1khz(
         "plant-real",
         &[&args[..], &["--plant", "realistic"]].concat(),
     );
     assert!(max_gap(&h, &rows, "ecu_yaw_rate_radps", "yaw_rate_radps") > 1e-3);
-    // Ideal: exactly the state, and byte for byte the run that names no plant.
+    let (_, default) = simulate_1khz("plant-default", &args);
+    assert_eq!(rows, default);
+    // Ideal: exactly the state.
     let (h, ideal) = simulate_1khz("plant-ideal", &[&args[..], &["--plant", "ideal"]].concat());
     assert!(max_gap(&h, &ideal, "ecu_yaw_rate_radps", "yaw_rate_radps") < 1e-6);
-    let (_, default) = simulate_1khz("plant-default", &args);
-    assert_eq!(ideal, default);
     // `--sensors ideal` overrides the sensors alone: the ECU reads the state, but the plant is
     // still the realistic one (stick-slip, tire lag, combined slip), so the run differs from ideal.
     let (h, mixed) = simulate_1khz(

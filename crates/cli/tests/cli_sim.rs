@@ -24,8 +24,9 @@ fn vehicle_info_json_reports_oversteer_of_the_printed_table() {
         ("yaw_inertia_kg_m2", 1536.7),
         ("front_cornering_stiffness_n_per_rad", 68_000.0),
         ("rear_cornering_stiffness_n_per_rad", 64_000.0),
-        ("front_relaxation_length_m", 0.0),
-        ("rear_relaxation_length_m", 0.0),
+        // The default (realistic) plant's tires lag over Pacejka's passenger-car 0.5 m.
+        ("front_relaxation_length_m", 0.5),
+        ("rear_relaxation_length_m", 0.5),
     ] {
         assert_eq!(v[key].as_f64(), Some(value), "{key} in {v}");
     }
@@ -126,6 +127,8 @@ fn sine_steer_metrics_and_its_flags() {
             "2",
             "--amplitude-deg",
             "5",
+            "--relaxation-length-m",
+            "0",
             "--metrics",
             json.to_str().unwrap(),
         ],
@@ -182,7 +185,7 @@ fn sine_steer_metrics_and_its_flags() {
 }
 
 #[test]
-fn with_stick_slip_friction_the_released_wheel_stops_and_with_the_default_it_creeps() {
+fn with_stick_slip_friction_the_released_wheel_stops_and_with_smooth_friction_it_creeps() {
     let d = tmp_dir("friction");
     let residuals = |friction: Option<&str>| {
         let (csv, json) = (d.join("f.csv"), d.join("f.json"));
@@ -201,8 +204,10 @@ fn with_stick_slip_friction_the_released_wheel_stops_and_with_the_default_it_cre
         s20 > 1.0 && (s20 - s3).abs() <= 0.3,
         "stick-slip: {s3} -> {s20} deg"
     );
-    let (c3, c20) = residuals(None);
-    assert!(c3 - c20 > 0.3, "smooth default: {c3} -> {c20} deg");
+    // The default plant is the realistic one: stick-slip.
+    assert_eq!(residuals(None), (s3, s20));
+    let (c3, c20) = residuals(Some("smooth"));
+    assert!(c3 - c20 > 0.3, "smooth: {c3} -> {c20} deg");
 }
 
 #[test]

@@ -45,7 +45,10 @@ pub struct VehicleLoopCalibration {
     /// Lag of the linear-range prediction the grip check compares with, s (about the chassis'
     /// lateral-acceleration response time).
     pub grip_prediction_lag_s: f64,
-    /// Time constant of the grip factor's low-pass, s.
+    /// Time constant of the grip factor's low-pass, s: the sum of its two equal first-order
+    /// stages (two, so the factor's rate is continuous where the bus's lateral acceleration steps
+    /// at each frame; the correction it scales then never steps in rate, and neither does the
+    /// position reference nor the position loop's derivative term).
     pub grip_filter_s: f64,
     /// Time constant with which a frozen integrator leaks to zero, s.
     pub integrator_leak_s: f64,
@@ -124,6 +127,8 @@ pub struct VehicleLoopState {
     /// Linear-range intensity predicted from the steering-wheel angle, lagged like the chassis
     /// responds, m/s^2.
     pub predicted_mps2: f64,
+    /// Grip factor after the first stage of its low-pass, 0..1.
+    pub grip_stage: f64,
     /// Grip factor after its low-pass, 0..1.
     pub grip_factor: f64,
 }
@@ -194,6 +199,7 @@ pub fn update(
     if !state.started {
         state.derivative = FilteredDerivative::new(error);
         state.predicted_mps2 = steady_prediction;
+        state.grip_stage = 1.0;
         state.grip_factor = 1.0;
         state.started = true;
     }
@@ -217,8 +223,9 @@ pub fn update(
         1.0
     };
     let instant_grip = 1.0 - trust * (1.0 - ratio_grip);
-    state.grip_factor +=
-        lowpass_coefficient(cal.grip_filter_s, dt_s) * (instant_grip - state.grip_factor);
+    let stage = lowpass_coefficient(0.5 * cal.grip_filter_s, dt_s);
+    state.grip_stage += stage * (instant_grip - state.grip_stage);
+    state.grip_factor += stage * (state.grip_stage - state.grip_factor);
     let grip_factor = state.grip_factor;
     // Only a correction that asks for *more* angle in the direction of the predicted force is
     // useless on a saturated tire; a correction back toward grip stays. The switch between the two

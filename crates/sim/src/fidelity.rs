@@ -19,9 +19,9 @@ use std::str::FromStr;
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub enum PlantFidelity {
     /// Measured sensors, stick-slip friction, tire lag, load transfer and combined slip.
+    #[default]
     Realistic,
     /// The plant's exact state as the sensors, smooth friction, instantaneous tires, static loads.
-    #[default]
     Ideal,
 }
 

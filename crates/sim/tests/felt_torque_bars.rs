@@ -1,8 +1,8 @@
 //! Issue 10's no-limit-cycle bars on the default plant, with the PID tracker: for every style, on dry,
 //! wet and snow, in the on-center weave at its default speed and at 60 and 130 km/h,
 //! `torque_ripple_rms_nm` <= 1.5 x the baseline's in the same conditions + 0.02 Nm, and
-//! `assist_rate_max_nm_per_s` <= 1 000 Nm/s. (The lane change misses the rate bar today; see
-//! `crates/core/README.md`.)
+//! `assist_rate_max_nm_per_s` <= 1 000 Nm/s; and the same bars in the lane change at its default
+//! speed on dry, wet and snow (`crates/core/README.md`, "The grip factor's two stages").
 
 use steerfeel_core::Style;
 use steerfeel_sim::controller::personalized::PersonalizedController;
@@ -15,15 +15,15 @@ use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
 use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
-fn felt(mu: f64, speed_mps: Option<f64>, controller: &mut dyn EpsController) -> FeltTorqueMetrics {
+fn felt(
+    kind: ScenarioKind,
+    mu: f64,
+    speed_mps: Option<f64>,
+    controller: &mut dyn EpsController,
+) -> FeltTorqueMetrics {
     let vehicle = VehicleParams::paper();
     let style = StyleParams::typical(Style::Normal);
-    let scenario = match standard_scenario(
-        ScenarioKind::OnCenter,
-        &driver_context(&vehicle),
-        &style,
-        speed_mps,
-    ) {
+    let scenario = match standard_scenario(kind, &driver_context(&vehicle), &style, speed_mps) {
         Ok(s) => s,
         Err(e) => panic!("scenario: {e}"),
     };
@@ -49,8 +49,8 @@ fn felt(mu: f64, speed_mps: Option<f64>, controller: &mut dyn EpsController) -> 
     }
 }
 
-#[test]
-fn on_center_has_no_limit_cycle_for_any_style_road_or_speed() {
+/// Every style against the baseline in the same conditions; the runs that miss a bar.
+fn misses(kind: ScenarioKind, speeds: &[Option<f64>]) -> Vec<String> {
     let plant = PlantConfig {
         vehicle: VehicleParams::paper(),
         eps: EpsParams::default(),
@@ -58,23 +58,40 @@ fn on_center_has_no_limit_cycle_for_any_style_road_or_speed() {
     };
     let mut failures = Vec::new();
     for mu in [1.0, 0.5, 0.3] {
-        for speed in [None, Some(60.0 / 3.6), Some(130.0 / 3.6)] {
-            let base = felt(mu, speed, &mut BaselineController::default());
+        for &speed in speeds {
+            let base = felt(kind, mu, speed, &mut BaselineController::default());
             for style in Style::ALL {
                 let mut c = match PersonalizedController::for_plant(&plant, style) {
                     Ok(c) => c,
                     Err(e) => panic!("calibration: {e}"),
                 };
-                let f = felt(mu, speed, &mut c);
+                let f = felt(kind, mu, speed, &mut c);
                 let ripple_bar = 1.5 * base.torque_ripple_rms_nm + 0.02;
+                let line = format!(
+                    "{kind:?} mu {mu} speed {speed:?} {style:?}: ripple {:.4} (bar {ripple_bar:.4}), rate {:.0}",
+                    f.torque_ripple_rms_nm, f.assist_rate_max_nm_per_s
+                );
+                eprintln!("{line}");
                 if !(f.torque_ripple_rms_nm <= ripple_bar && f.assist_rate_max_nm_per_s <= 1000.0) {
-                    failures.push(format!(
-                        "mu {mu} speed {speed:?} {style:?}: ripple {:.4} (bar {ripple_bar:.4}), rate {:.0}",
-                        f.torque_ripple_rms_nm, f.assist_rate_max_nm_per_s
-                    ));
+                    failures.push(line);
                 }
             }
         }
     }
+    failures
+}
+
+#[test]
+fn on_center_has_no_limit_cycle_for_any_style_road_or_speed() {
+    let failures = misses(
+        ScenarioKind::OnCenter,
+        &[None, Some(60.0 / 3.6), Some(130.0 / 3.6)],
+    );
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn lane_change_has_no_limit_cycle_for_any_style_or_road() {
+    let failures = misses(ScenarioKind::Dlc, &[None]);
     assert!(failures.is_empty(), "{failures:#?}");
 }

@@ -20,9 +20,14 @@ const RAMP_END_RAD: f64 = 500.0 * std::f64::consts::PI / 180.0;
 /// speed error leave (the limit uses the measured kinematics at the peak, see `predicted_peak`).
 const PEAK_BAND: f64 = 0.02;
 
+/// The realistic tires without their relaxation: the limit is quasi-static, and the tire lag
+/// (checked by the sine-steer tests) only moves where along the flat top of the ramp the largest
+/// sample falls. `relaxation_leaves_the_limit_where_it_is` checks that it leaves the limit itself.
 fn car() -> VehicleParams {
     VehicleParams {
         tire_force_model: TireForceModel::Combined,
+        front_relaxation_length_m: 0.0,
+        rear_relaxation_length_m: 0.0,
         ..VehicleParams::paper()
     }
 }
@@ -204,6 +209,38 @@ fn ramp_steer_peaks_at_the_derived_limit_and_the_aligning_torque_peaks_first_at_
             "mu {mu}: aligning torque peaks at {} s, not before the force at {} s",
             r.peak_aligning_time_s,
             r.peak_force_time_s
+        );
+    }
+}
+
+/// The tires' relaxation (the realistic plant's 0.5 m) is a lag of about 25 ms at this speed, far
+/// shorter than the ramp's time to cross the peak: the peak lateral acceleration stays within 1 %
+/// of the quasi-static plant's at every mu, and the aligning torque still peaks first. (Where along the flat top the largest sample falls does
+/// move; on dry it moves from 19 to 28 deg of road-wheel angle, where the front tires are past
+/// their peak and the drive force's share across the body holds a_y up, which is why the limit
+/// above is derived for the car without relaxation.)
+#[test]
+fn relaxation_leaves_the_limit_where_it_is() {
+    let relaxed = VehicleParams {
+        front_relaxation_length_m: steerfeel_sim::vehicle::PUBLISHED_RELAXATION_LENGTH_M,
+        rear_relaxation_length_m: steerfeel_sim::vehicle::PUBLISHED_RELAXATION_LENGTH_M,
+        ..car()
+    };
+    assert!(relaxed.front_relaxation_length_m > 0.0);
+    for mu in [1.0, 0.5, 0.3] {
+        let quasi_static = ramp(car(), mu).peak_ay_mps2;
+        let r = ramp(relaxed.clone(), mu);
+        assert!(
+            r.peak_aligning_time_s < r.peak_force_time_s,
+            "mu {mu}, with relaxation: aligning torque peaks at {} s, not before the force at {} s",
+            r.peak_aligning_time_s,
+            r.peak_force_time_s
+        );
+        let lagged = r.peak_ay_mps2;
+        eprintln!("mu {mu}: peak a_y {quasi_static:.3} without relaxation, {lagged:.3} with");
+        assert!(
+            (lagged / quasi_static - 1.0).abs() <= 0.01,
+            "mu {mu}: {lagged} with relaxation against {quasi_static} without"
         );
     }
 }

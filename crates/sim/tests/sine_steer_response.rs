@@ -235,8 +235,10 @@ fn sine_steer_matches_the_linear_model_with_relaxation_within_half_a_db_and_3_de
 
 #[test]
 fn the_preset_without_relaxation_matches_the_instantaneous_model() {
-    let vehicle = VehicleParams::paper();
-    assert_eq!(vehicle.front_relaxation_length_m, 0.0);
-    assert_eq!(vehicle.rear_relaxation_length_m, 0.0);
+    let vehicle = VehicleParams {
+        front_relaxation_length_m: 0.0,
+        rear_relaxation_length_m: 0.0,
+        ..VehicleParams::paper()
+    };
     check_against_model(vehicle, 0.0, "instantaneous");
 }

@@ -6,7 +6,7 @@
 use steerfeel_core::Style;
 use steerfeel_sim::controller::{interp, BaselineConfig, BaselineController};
 use steerfeel_sim::driver::style_params::StyleParams;
-use steerfeel_sim::eps::{EpsParams, FrictionParams};
+use steerfeel_sim::eps::{EpsParams, FrictionModel, FrictionParams};
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::runner::{driver_context, run_scenario, RunResult, RunSpec};
 use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
@@ -65,7 +65,11 @@ fn friction_element_holds_below_breakaway_and_slides_at_the_coulomb_level_above(
         );
     }
     // The smooth model never holds: it creeps under any torque.
-    let creep = slide(&FrictionParams::default(), 0.5, 2000);
+    let smooth = FrictionParams {
+        model: FrictionModel::Smooth,
+        ..FrictionParams::default()
+    };
+    let creep = slide(&smooth, 0.5, 2000);
     assert!(creep[creep.len() - 1].1 > 1e-4);
 }
 

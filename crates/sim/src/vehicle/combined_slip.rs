@@ -193,7 +193,11 @@ mod tests {
 
     #[test]
     fn static_vehicle_has_no_combined_model() {
-        assert!(CombinedSlip::for_vehicle(&VehicleParams::paper()).is_none());
+        let p = VehicleParams {
+            tire_force_model: TireForceModel::Static,
+            ..VehicleParams::paper()
+        };
+        assert!(CombinedSlip::for_vehicle(&p).is_none());
     }
 
     #[test]

@@ -442,6 +442,9 @@ mod tests {
     #[test]
     fn toml_rejects_bad_fields_by_name() {
         let good = toml::to_string(&VehicleParams::paper()).unwrap();
+        // The default (realistic) preset's relaxation lengths, which the cases below replace.
+        assert!(good.contains("front_relaxation_length_m = 0.5"), "{good}");
+        assert!(good.contains("rear_relaxation_length_m = 0.5"), "{good}");
         assert!(VehicleParams::from_toml_str(&good, "x.toml").is_ok());
         let neg = good.replace("mass_kg = 1800.0", "mass_kg = -5.0");
         let e = VehicleParams::from_toml_str(&neg, "x.toml").unwrap_err();
@@ -460,13 +463,13 @@ mod tests {
         let e = VehicleParams::from_toml_str(&unknown, "x.toml").unwrap_err();
         assert!(e.to_string().contains("wheel_count"), "{e}");
         let long = good.replace(
-            "rear_relaxation_length_m = 0.0",
+            "rear_relaxation_length_m = 0.5",
             "rear_relaxation_length_m = 3.0",
         );
         let e = VehicleParams::from_toml_str(&long, "x.toml").unwrap_err();
         assert!(e.to_string().contains("rear_relaxation_length_m"), "{e}");
         let negative = good.replace(
-            "front_relaxation_length_m = 0.0",
+            "front_relaxation_length_m = 0.5",
             "front_relaxation_length_m = -0.1",
         );
         let e = VehicleParams::from_toml_str(&negative, "x.toml").unwrap_err();
@@ -474,7 +477,7 @@ mod tests {
     }
 
     #[test]
-    fn a_file_without_relaxation_lengths_takes_the_default_off_and_a_length_is_read() {
+    fn a_file_without_relaxation_lengths_takes_the_default_and_a_length_is_read() {
         let good = toml::to_string(&VehicleParams::paper()).unwrap();
         let old: String = good
             .lines()
@@ -485,13 +488,15 @@ mod tests {
         let v = VehicleParams::from_toml_str(&old, "old.toml").unwrap();
         assert_eq!(v.front_relaxation_length_m, default_relaxation_length_m());
         assert_eq!(v.rear_relaxation_length_m, default_relaxation_length_m());
-        assert_eq!(default_relaxation_length_m(), 0.0);
+        // The default plant is the realistic one: Pacejka's passenger-car relaxation length.
+        assert_eq!(default_relaxation_length_m(), PUBLISHED_RELAXATION_LENGTH_M);
         let lagged = good.replace(
-            "front_relaxation_length_m = 0.0",
             "front_relaxation_length_m = 0.5",
+            "front_relaxation_length_m = 0.8",
         );
+        assert_ne!(lagged, good);
         let v = VehicleParams::from_toml_str(&lagged, "x.toml").unwrap();
-        assert_eq!(v.front_relaxation_length_m, 0.5);
-        assert_eq!(v.rear_relaxation_length_m, 0.0);
+        assert_eq!(v.front_relaxation_length_m, 0.8);
+        assert_eq!(v.rear_relaxation_length_m, 0.5);
     }
 }

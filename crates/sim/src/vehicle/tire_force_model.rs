@@ -70,6 +70,7 @@ mod tests {
         }
         let e = "magic".parse::<TireForceModel>().unwrap_err().to_string();
         assert!(e.contains("magic") && e.contains("combined"), "{e}");
-        assert_eq!(TireForceModel::default(), TireForceModel::Static);
+        // The default plant is the realistic one.
+        assert_eq!(TireForceModel::default(), TireForceModel::Combined);
     }
 }
