@@ -52,14 +52,18 @@ pub fn train_offline(runs: &[DriverRun], seed: u64) -> Result<Offline, DemoError
     let samples = training_samples(runs, &options.segmentation);
     let (model, mut report) = train(&samples, &options)?;
     report.drivers = runs.len();
-    let all: Vec<_> = samples.iter().map(|s| s.features).collect();
+    // What training screened and clustered: the pipeline's input (curve-normalized by default).
+    let all: Vec<_> = samples
+        .iter()
+        .map(|s| model.input_features(&s.features))
+        .collect();
     let kept = screen_outliers(&all, options.outlier_iqr_k).kept;
     let events = kept
         .iter()
         .map(|&i| {
-            let (label, memberships) = model.fcm_label(&samples[i].features);
+            let (label, memberships) = model.fcm_label_of(&all[i]);
             ProjectedEvent {
-                projected: model.project(&samples[i].features),
+                projected: model.project(&all[i]),
                 memberships,
                 label,
                 truth: samples[i].truth,
@@ -94,18 +98,15 @@ pub fn recognize_online(model: &Model, runs: &[DriverRun]) -> Online {
             driver: id,
             log: &r.log,
             truth: Some(r.params.style),
+            ideal: Some(steerfeel_sim::driver::ideal_classifier::ideal_style(
+                &r.params,
+            )),
             samples,
         })
         .collect();
     let score = score_drivers(model, &logs, RecognizerMode::Once);
-    let mut confusion_vs_fcm = [[0usize; N_STYLES]; N_STYLES];
-    for row in &score.rows {
-        if let (Some(f), Some(r)) = (row.fcm_style, row.recognized_style) {
-            confusion_vs_fcm[f.index()][r.index()] += 1;
-        }
-    }
     Online {
+        confusion_vs_fcm: score.confusion_vs_fcm,
         score,
-        confusion_vs_fcm,
     }
 }

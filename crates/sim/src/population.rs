@@ -145,16 +145,19 @@ fn drive_one(
     })
 }
 
-/// The `truth.csv` text: one row per driver with its style, log file and latent parameters.
+/// The `truth.csv` text: one row per driver with its style, log file and latent parameters, and
+/// the ideal classifier's call from those parameters (`ideal_style`, the recognition ceiling;
+/// [`crate::driver::ideal_classifier`]).
 pub fn truth_csv(runs: &[DriverRun]) -> String {
     let mut out = String::from(
         "driver,style,log,lateral_accel_tolerance_mps2,straight_speed_mps,preview_time_s,\
-         steering_gain,reaction_time_s,max_accel_mps2,max_brake_mps2,steering_noise_rad\n",
+         steering_gain,reaction_time_s,max_accel_mps2,max_brake_mps2,steering_noise_rad,\
+         ideal_style\n",
     );
     for r in runs {
         let p = &r.params;
         out.push_str(&format!(
-            "{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}\n",
+            "{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{}\n",
             r.driver,
             p.style.name(),
             r.log,
@@ -165,7 +168,8 @@ pub fn truth_csv(runs: &[DriverRun]) -> String {
             p.reaction_time_s,
             p.max_accel_mps2,
             p.max_brake_mps2,
-            p.steering_noise_rad
+            p.steering_noise_rad,
+            crate::driver::ideal_classifier::ideal_style(p).name()
         ));
     }
     out

@@ -22,6 +22,7 @@ fn always_aggressive(mode: RecognizerMode) -> RecognizerConfig {
         mode,
         segmentation: SegmentationConfig::default(),
         continuous: ContinuousConfig::default(),
+        normalization: steerfeel_core::recognizer::FeatureNormalization::IDENTITY,
         feature_min: [0.0; N_FEATURES],
         feature_inv_range: [1.0; N_FEATURES],
         projection_mean: [0.0; N_FEATURES],

@@ -28,9 +28,15 @@ fn model() -> steerfeel_style::Model {
             }
         })
         .collect();
-    let mut model = train(&samples, &TrainOptions::default())
-        .expect("bench model trains")
-        .0;
+    let mut model = train(
+        &samples,
+        &TrainOptions {
+            features: steerfeel_style::FeatureSet::Paper,
+            ..TrainOptions::default()
+        },
+    )
+    .expect("bench model trains")
+    .0;
     // Keep the stream's 1.6 s events (the default minimum is 2 s): an event every 2 s is the
     // worst case this bench measures.
     model.thresholds.min_duration_s = 0.2;
@@ -102,7 +108,15 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("training");
     g.sample_size(10);
     g.bench_function("train_300_events", |b| {
-        b.iter(|| train(black_box(&samples), &TrainOptions::default()))
+        b.iter(|| {
+            train(
+                black_box(&samples),
+                &TrainOptions {
+                    features: steerfeel_style::FeatureSet::Paper,
+                    ..TrainOptions::default()
+                },
+            )
+        })
     });
     g.finish();
 }

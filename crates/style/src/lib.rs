@@ -15,6 +15,7 @@ pub mod error;
 pub mod fcm;
 pub mod log;
 pub mod model;
+pub mod normalize;
 pub mod pca;
 pub mod population;
 pub mod recognize;
@@ -32,17 +33,18 @@ use steerfeel_core::Style;
 pub use column_map::{ColumnMap, ColumnSpec, Signal, Unit};
 pub use error::StyleError;
 pub use log::{read_log, SignalLog};
-pub use model::{Model, ProjectionSource, MODEL_FORMAT_VERSION};
+pub use model::{FeatureSet, Model, ProjectionSource, MODEL_FORMAT_VERSION};
+pub use normalize::{eta_squared, fit_normalization, NormalizationParams};
 pub use population::{
-    read_truth, score_drivers, score_population, train_from_dir, DriverLog, PopulationRow,
-    PopulationScore, TruthRow,
+    read_truth, score_drivers, score_population, train_from_dir, AccuracyAfterEvents, DriverLog,
+    PopulationRow, PopulationScore, TruthRow,
 };
 pub use recognize::{
     recognize_log, recognize_samples, RecognitionReport, RecognizedEvent, StyleProbabilities,
 };
 pub use segment::{segment_events, Event};
 pub use steerfeel_core::recognizer::RecognizerMode;
-pub use train::{train, TrainOptions, TrainReport, TrainingSample};
+pub use train::{train, FeatureEffect, TrainOptions, TrainReport, TrainingSample};
 
 /// The style with the largest value (first on ties).
 pub fn argmax_style(values: &[f64; N_STYLES]) -> Style {

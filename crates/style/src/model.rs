@@ -6,13 +6,15 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 use steerfeel_core::recognizer::{
-    ContinuousConfig, NetworkWeights, RecognizerConfig, RecognizerMode, SegmentationConfig,
-    FEATURE_NAMES, N_COMPONENTS, N_FEATURES, N_HIDDEN, N_STYLES,
+    ContinuousConfig, FeatureNormalization, FeatureVector, NetworkWeights, RecognizerConfig,
+    RecognizerMode, SegmentationConfig, FEATURE_NAMES, N_COMPONENTS, N_FEATURES, N_HIDDEN,
+    N_STYLES,
 };
 use steerfeel_core::Style;
 
 use crate::error::StyleError;
 use crate::fcm::memberships_of;
+use crate::normalize::NormalizationParams;
 use crate::scaler::MinMaxScaler;
 
 /// The artifact format this build writes and reads.
@@ -26,6 +28,28 @@ pub enum ProjectionSource {
     Pca,
     /// The paper's printed matrix (§2.2).
     Paper,
+}
+
+/// Which event features the pipeline clusters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FeatureSet {
+    /// The paper's Table 1 features as measured (what a model file without `features` holds).
+    #[default]
+    Paper,
+    /// Table 1 features normalized against the training population on a curve of the event's
+    /// radius (`steerfeel_core::recognizer::FeatureNormalization`).
+    Curve,
+}
+
+impl FeatureSet {
+    /// The name used on the command line and in the model.
+    pub const fn name(self) -> &'static str {
+        match self {
+            FeatureSet::Paper => "paper",
+            FeatureSet::Curve => "curve",
+        }
+    }
 }
 
 /// Projection y = (z - mean) matrix.
@@ -109,6 +133,12 @@ pub struct Model {
     pub feature_names: Vec<String>,
     /// Style of each network output (must be `aggressive, normal, conservative`).
     pub style_names: Vec<String>,
+    /// The features the pipeline clusters; absent in older files, which hold the paper's.
+    #[serde(default)]
+    pub features: FeatureSet,
+    /// The curve normalization (with `features = curve` only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub normalization: Option<NormalizationParams>,
     /// Min-max scaler.
     pub scaler: MinMaxScaler,
     /// Projection to 3D.
@@ -205,6 +235,46 @@ impl Model {
                 "style_names",
                 format!("expected {styles:?}"),
             ));
+        }
+        match (self.features, &self.normalization) {
+            (FeatureSet::Paper, None) => {}
+            (FeatureSet::Paper, Some(_)) => {
+                return Err(shape_err(
+                    origin,
+                    "normalization",
+                    "present, but `features` is `paper`".into(),
+                ))
+            }
+            (FeatureSet::Curve, None) => {
+                return Err(shape_err(
+                    origin,
+                    "normalization",
+                    "missing, but `features` is `curve`".into(),
+                ))
+            }
+            (FeatureSet::Curve, Some(n)) => {
+                check_vec(
+                    origin,
+                    "normalization.log_radius_range",
+                    &n.log_radius_range,
+                    2,
+                )?;
+                if n.log_radius_range[1] < n.log_radius_range[0] {
+                    return Err(shape_err(
+                        origin,
+                        "normalization.log_radius_range",
+                        "max below min".into(),
+                    ));
+                }
+                check_mat(origin, "normalization.mean", &n.mean, N_FEATURES, 3)?;
+                check_mat(
+                    origin,
+                    "normalization.log_scale",
+                    &n.log_scale,
+                    N_FEATURES,
+                    3,
+                )?;
+            }
         }
         check_vec(origin, "scaler.min", &self.scaler.min, N_FEATURES)?;
         check_vec(origin, "scaler.max", &self.scaler.max, N_FEATURES)?;
@@ -321,6 +391,7 @@ impl Model {
                 confidence: self.thresholds.continuous_confidence,
                 switch_events: self.thresholds.continuous_switch_events,
             },
+            normalization: self.feature_normalization(),
             feature_min: to_arr(&self.scaler.min),
             feature_inv_range: scaler_inv,
             projection_mean: to_arr(&self.projection.mean),
@@ -339,7 +410,21 @@ impl Model {
         }
     }
 
-    /// Scaled and projected features of one event.
+    /// The curve normalization as the core recognizer applies it (identity for the paper's
+    /// features).
+    pub fn feature_normalization(&self) -> FeatureNormalization {
+        self.normalization
+            .as_ref()
+            .map_or(FeatureNormalization::IDENTITY, NormalizationParams::to_core)
+    }
+
+    /// What the pipeline clusters for an event with Table 1 `features`: the features
+    /// themselves, or normalized against the curve.
+    pub fn input_features(&self, features: &FeatureVector) -> FeatureVector {
+        self.feature_normalization().apply(features)
+    }
+
+    /// Scaled and projected pipeline input ([`Self::input_features`]) of one event.
     pub fn project(&self, features: &[f64; N_FEATURES]) -> [f64; N_COMPONENTS] {
         let z = self.scaler.transform(features);
         crate::pca::project(
@@ -350,8 +435,13 @@ impl Model {
     }
 
     /// The FCM label and memberships a new event gets from the training clusters.
-    pub fn fcm_label(&self, features: &[f64; N_FEATURES]) -> (Style, [f64; N_STYLES]) {
-        let y = self.project(features);
+    pub fn fcm_label(&self, features: &FeatureVector) -> (Style, [f64; N_STYLES]) {
+        self.fcm_label_of(&self.input_features(features))
+    }
+
+    /// The FCM label and memberships of a pipeline input ([`Self::input_features`]).
+    pub fn fcm_label_of(&self, input: &[f64; N_FEATURES]) -> (Style, [f64; N_STYLES]) {
+        let y = self.project(input);
         let centers: [[f64; N_COMPONENTS]; N_STYLES] = to_mat(&self.fcm.centers);
         let u = memberships_of(&y, &centers, self.fcm.fuzzifier_m);
         (crate::argmax_style(&u), u)

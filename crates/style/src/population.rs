@@ -27,6 +27,10 @@ pub struct TruthRow {
     pub style: Option<Style>,
     /// The log's path.
     pub log: PathBuf,
+    /// The ideal classifier's call from the driver's latent parameters (column `ideal_style`,
+    /// optional): the recognition ceiling.
+    #[serde(serialize_with = "serialize_style")]
+    pub ideal_style: Option<Style>,
 }
 
 /// Reads `<dir>/truth.csv`; errors name line and column.
@@ -49,6 +53,7 @@ pub fn read_truth(dir: &Path) -> Result<Vec<TruthRow>, StyleError> {
             .ok_or_else(|| err(1, format!("missing column `{name}`")))
     };
     let (ci, cs, cl) = (col("driver")?, col("style")?, col("log")?);
+    let c_ideal = header.iter().position(|h| h == "ideal_style");
     let mut rows = Vec::new();
     for rec in rdr.records() {
         let rec = rec.map_err(|e| err(e.position().map_or(0, |p| p.line()), e.to_string()))?;
@@ -65,10 +70,23 @@ pub fn read_truth(dir: &Path) -> Result<Vec<TruthRow>, StyleError> {
         if log.is_empty() {
             return Err(err(line, "column `log` is empty".into()));
         }
+        let ideal_style = match c_ideal {
+            None => None,
+            Some(c) => {
+                let name = get(c);
+                Some(Style::from_name(&name).ok_or_else(|| {
+                    err(
+                        line,
+                        format!("column `ideal_style`: `{name}` is not aggressive, normal or conservative"),
+                    )
+                })?)
+            }
+        };
         rows.push(TruthRow {
             driver: get(ci),
             style: Some(style),
             log: dir.join(log),
+            ideal_style,
         });
     }
     if rows.is_empty() {
@@ -109,6 +127,7 @@ fn logs_without_truth(dir: &Path) -> Result<Vec<TruthRow>, StyleError> {
                 .unwrap_or_default(),
             style: None,
             log,
+            ideal_style: None,
         })
         .collect())
 }
@@ -165,6 +184,18 @@ pub struct PopulationRow {
     pub events_used: u32,
 }
 
+/// Accuracy of the decision standing after a number of classified events.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AccuracyAfterEvents {
+    /// Events classified; `null` for all of a driver's events. A driver with fewer events counts
+    /// with the decision after its last one.
+    pub events: Option<u32>,
+    /// Fraction of drivers whose decision then equals their latent style.
+    pub vs_truth: f64,
+    /// Fraction of drivers whose decision then equals the plurality FCM label of those events.
+    pub vs_fcm: f64,
+}
+
 /// The recognizer scored on a population.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PopulationScore {
@@ -178,8 +209,16 @@ pub struct PopulationScore {
     pub accuracy_vs_truth: f64,
     /// Fraction of drivers whose recognized style equals the FCM label of their used events.
     pub accuracy_vs_fcm: f64,
+    /// The ceiling: fraction of drivers whose ideal-classifier call (`ideal_style` of
+    /// `truth.csv`, from the latent parameters and the distributions they were drawn from)
+    /// equals their latent style; `null` without that column.
+    pub accuracy_ideal_vs_truth: Option<f64>,
     /// Latent truth (rows) against recognized (columns), style order; no-event drivers omitted.
     pub confusion_vs_truth: [[usize; N_STYLES]; N_STYLES],
+    /// FCM label of the used events (rows) against recognized (columns), style order.
+    pub confusion_vs_fcm: [[usize; N_STYLES]; N_STYLES],
+    /// Accuracy after 1, 3, 5 and all events (in `once` mode every row is the first event's).
+    pub accuracy_after_events: Vec<AccuracyAfterEvents>,
     /// One row per driver.
     pub rows: Vec<PopulationRow>,
 }
@@ -193,6 +232,8 @@ pub struct DriverLog<'a> {
     pub log: &'a str,
     /// Latent style, if known.
     pub truth: Option<Style>,
+    /// The ideal classifier's call, if known.
+    pub ideal: Option<Style>,
     /// The samples, in SI.
     pub samples: &'a [RecognizerInput],
 }
@@ -226,11 +267,28 @@ pub fn score_population(
             driver: &t.driver,
             log: name,
             truth: t.style,
+            ideal: t.ideal_style,
             samples: &l.samples,
         })
         .collect();
     Ok(score_drivers(model, &drivers, mode))
 }
+
+/// The plurality of `labels` (first style on ties), `None` when empty.
+fn plurality(labels: &[Style]) -> Option<Style> {
+    if labels.is_empty() {
+        return None;
+    }
+    let mut votes = [0usize; N_STYLES];
+    for l in labels {
+        votes[l.index()] += 1;
+    }
+    let best = (0..N_STYLES).fold(0, |b, k| if votes[k] > votes[b] { k } else { b });
+    Style::from_index(best)
+}
+
+/// Event counts of [`PopulationScore::accuracy_after_events`]; `None` is all.
+const EVENT_COUNTS: [Option<u32>; 4] = [Some(1), Some(3), Some(5), None];
 
 /// Recognizes every driver's in-memory log and compares with its latent style and with the FCM
 /// labels of the events the recognizer used (what [`score_population`] does for a directory).
@@ -241,22 +299,20 @@ pub fn score_drivers(
 ) -> PopulationScore {
     let mut rows = Vec::with_capacity(drivers.len());
     let mut confusion = [[0usize; N_STYLES]; N_STYLES];
+    let mut confusion_fcm = [[0usize; N_STYLES]; N_STYLES];
     let (mut ok_truth, mut ok_fcm, mut none) = (0usize, 0usize, 0usize);
+    let (mut ideal_right, mut ideal_known) = (0usize, 0usize);
+    let mut after = [(0usize, 0usize); EVENT_COUNTS.len()];
     for t in drivers {
         let rep = recognize_samples(model, t.samples, mode);
-        // FCM labels of the events the decision used: re-segment offline and label each.
+        // FCM labels of the events: re-segment offline and label each.
         let events = segment_events(t.samples, &model.thresholds.segmentation());
-        let used = &events[..(rep.events_used as usize).min(events.len())];
-        let mut votes = [0usize; N_STYLES];
-        for e in used {
-            votes[model.fcm_label(&e.features).0.index()] += 1;
-        }
-        let fcm_style = if used.is_empty() {
-            None
-        } else {
-            let best = (0..N_STYLES).fold(0, |b, k| if votes[k] > votes[b] { k } else { b });
-            Style::from_index(best)
-        };
+        let labels: Vec<Style> = events
+            .iter()
+            .map(|e| model.fcm_label(&e.features).0)
+            .collect();
+        let used = (rep.events_used as usize).min(labels.len());
+        let fcm_style = plurality(&labels[..used]);
         match rep.style {
             None => none += 1,
             Some(s) => {
@@ -265,7 +321,31 @@ pub fn score_drivers(
                 if let Some(ts) = t.truth {
                     confusion[ts.index()][s.index()] += 1;
                 }
+                if let Some(f) = fcm_style {
+                    confusion_fcm[f.index()][s.index()] += 1;
+                }
             }
+        }
+        if let (Some(ideal), Some(truth)) = (t.ideal, t.truth) {
+            ideal_known += 1;
+            ideal_right += usize::from(ideal == truth);
+        }
+        // The decision after n classified events, and the plurality FCM label of the events it
+        // rested on (`once`: the first event only).
+        for (k, n) in EVENT_COUNTS.iter().enumerate() {
+            let seen = n.map_or(rep.events.len(), |n| (n as usize).min(rep.events.len()));
+            let Some(event) = seen.checked_sub(1).map(|i| &rep.events[i]) else {
+                continue;
+            };
+            let rested_on = match mode {
+                RecognizerMode::Once => 1,
+                RecognizerMode::Continuous => seen,
+            }
+            .min(labels.len());
+            after[k].0 += usize::from(event.decision.is_some() && event.decision == t.truth);
+            after[k].1 += usize::from(
+                event.decision.is_some() && event.decision == plurality(&labels[..rested_on]),
+            );
         }
         rows.push(PopulationRow {
             driver: t.driver.to_string(),
@@ -287,7 +367,18 @@ pub fn score_drivers(
         drivers_without_event: none,
         accuracy_vs_truth: ok_truth as f64 / n,
         accuracy_vs_fcm: ok_fcm as f64 / n,
+        accuracy_ideal_vs_truth: (ideal_known > 0).then(|| ideal_right as f64 / ideal_known as f64),
         confusion_vs_truth: confusion,
+        confusion_vs_fcm: confusion_fcm,
+        accuracy_after_events: EVENT_COUNTS
+            .iter()
+            .zip(after)
+            .map(|(&events, (truth, fcm))| AccuracyAfterEvents {
+                events,
+                vs_truth: truth as f64 / n,
+                vs_fcm: fcm as f64 / n,
+            })
+            .collect(),
         rows,
     }
 }

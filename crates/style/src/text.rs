@@ -75,6 +75,40 @@ pub fn population_text(p: &PopulationScore) -> String {
         100.0 * p.accuracy_vs_fcm,
         p.drivers_without_event
     ));
+    if let Some(ideal) = p.accuracy_ideal_vs_truth {
+        s.push_str(&format!(
+            "ceiling: the ideal classifier (latent parameters, generating distributions) {:.1} %\n",
+            100.0 * ideal
+        ));
+    }
+    let after: Vec<String> = p
+        .accuracy_after_events
+        .iter()
+        .map(|a| {
+            format!(
+                "{}: {:.1} % ({:.1} % vs FCM)",
+                a.events.map_or("all".to_string(), |n| n.to_string()),
+                100.0 * a.vs_truth,
+                100.0 * a.vs_fcm
+            )
+        })
+        .collect();
+    s.push_str(&format!(
+        "accuracy vs truth after events {}\n",
+        after.join(", ")
+    ));
+    s.push_str(&confusion_lines(
+        "confusion vs truth",
+        &p.confusion_vs_truth,
+        "latent truth",
+        "recognized",
+    ));
+    s.push_str(&confusion_lines(
+        "confusion vs FCM",
+        &p.confusion_vs_fcm,
+        "FCM label",
+        "recognized",
+    ));
     s
 }
 
@@ -108,6 +142,16 @@ pub fn train_text(r: &TrainReport) -> String {
         "events: {} from {} drivers, {} kept after screening ({} removed)\n",
         r.events_total, r.drivers, r.events_kept, r.events_removed
     ));
+    s.push_str(&format!("features: {}\n", r.options.features.name()));
+    if let Some(effects) = &r.style_effect_sizes {
+        s.push_str("effect size of the latent style (one-way ANOVA eta^2), Table 1 value -> clustered value:\n");
+        for e in effects {
+            s.push_str(&format!(
+                "  {:<26} {:.3} -> {:.3}\n",
+                e.feature, e.eta_squared_raw, e.eta_squared
+            ));
+        }
+    }
     s.push_str(&format!(
         "projection: {}, retained variance of the 3 components: {}{}\n",
         match r.projection {

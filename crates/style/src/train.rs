@@ -1,5 +1,6 @@
-//! The offline pipeline: screening, min-max scaling, projection to 3D, FCM, naming clusters by
-//! their centroid's intensity, the 3-10-3 network on membership degrees, held-out evaluation.
+//! The offline pipeline: curve normalization (unless the paper's features are asked for),
+//! screening, min-max scaling, projection to 3D, FCM, naming clusters by their centroid's
+//! intensity, the 3-10-3 network on membership degrees, held-out evaluation.
 
 use serde::Serialize;
 use steerfeel_core::recognizer::{
@@ -12,9 +13,10 @@ use crate::bpnn::{self, BpnnOptions, HiddenSizeRow};
 use crate::error::StyleError;
 use crate::fcm::{fcm, random_memberships};
 use crate::model::{
-    FcmParams, Model, NetworkParams, ProjectionParams, ProjectionSource, Thresholds,
+    FcmParams, FeatureSet, Model, NetworkParams, ProjectionParams, ProjectionSource, Thresholds,
     MODEL_FORMAT_VERSION,
 };
+use crate::normalize::{eta_squared, fit_normalization};
 use crate::pca::{project, Pca, PAPER_PROJECTION};
 use crate::rng::SplitMix64;
 use crate::scaler::MinMaxScaler;
@@ -41,6 +43,8 @@ pub struct TrainOptions {
     /// Continuous-mode rule stored in the model.
     #[serde(skip)]
     pub continuous: ContinuousConfig,
+    /// The features the pipeline clusters: curve-normalized (default) or the paper's Table 1.
+    pub features: FeatureSet,
     /// Tukey fence multiplier k for outlier screening (default 1.5, Tukey's inner fence).
     pub outlier_iqr_k: f64,
     /// PCA (default) or the paper's printed matrix.
@@ -64,6 +68,7 @@ impl Default for TrainOptions {
         TrainOptions {
             segmentation: SegmentationConfig::default(),
             continuous: ContinuousConfig::default(),
+            features: FeatureSet::Curve,
             outlier_iqr_k: 1.5,
             projection: ProjectionSource::Pca,
             fuzzifier_m: 2.0,
@@ -91,6 +96,10 @@ pub struct TrainReport {
     pub events_kept: usize,
     /// Events removed by screening.
     pub events_removed: usize,
+    /// Per feature, the one-way ANOVA eta^2 of the drivers' latent style over the kept events,
+    /// of the Table 1 value and of the value the pipeline clusters (the same with the paper's
+    /// features); `None` without latent truth.
+    pub style_effect_sizes: Option<Vec<FeatureEffect>>,
     /// Per feature: how many events it flagged, with the feature's name.
     pub outlier_flags: Vec<(String, usize)>,
     /// Projection used.
@@ -136,6 +145,17 @@ pub struct TrainReport {
     pub held_out_confusion: [[usize; N_STYLES]; N_STYLES],
 }
 
+/// One feature's effect size.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FeatureEffect {
+    /// Table 1 name.
+    pub feature: String,
+    /// eta^2 of the latent style on the Table 1 value.
+    pub eta_squared_raw: f64,
+    /// eta^2 on the value the pipeline clusters (after curve normalization, if on).
+    pub eta_squared: f64,
+}
+
 fn options_err(field: &str, message: &str) -> StyleError {
     StyleError::Options {
         field: field.into(),
@@ -176,8 +196,20 @@ pub fn train(
             found: samples.len(),
         });
     }
+    // 0. Curve normalization: each feature against the population on a curve of that radius.
+    let table1: Vec<FeatureVector> = samples.iter().map(|s| s.features).collect();
+    let normalization = match options.features {
+        FeatureSet::Paper => None,
+        FeatureSet::Curve => Some(fit_normalization(&table1)),
+    };
+    let all: Vec<FeatureVector> = match &normalization {
+        None => table1.clone(),
+        Some(n) => {
+            let core = n.to_core();
+            table1.iter().map(|f| core.apply(f)).collect()
+        }
+    };
     // 1. Screening.
-    let all: Vec<FeatureVector> = samples.iter().map(|s| s.features).collect();
     let screening = screen_outliers(&all, options.outlier_iqr_k);
     let kept: Vec<&TrainingSample> = screening.kept.iter().map(|&i| &samples[i]).collect();
     if kept.len() < needed {
@@ -187,7 +219,22 @@ pub fn train(
             found: kept.len(),
         });
     }
-    let raw: Vec<FeatureVector> = kept.iter().map(|s| s.features).collect();
+    let raw: Vec<FeatureVector> = screening.kept.iter().map(|&i| all[i]).collect();
+    let truths: Vec<Option<Style>> = kept.iter().map(|s| s.truth).collect();
+    let style_effect_sizes = truths.iter().any(Option::is_some).then(|| {
+        (0..N_FEATURES)
+            .map(|k| {
+                let column = |v: &[FeatureVector]| -> Vec<f64> {
+                    screening.kept.iter().map(|&i| v[i][k]).collect()
+                };
+                FeatureEffect {
+                    feature: FEATURE_NAMES[k].to_string(),
+                    eta_squared_raw: eta_squared(&column(&table1), &truths),
+                    eta_squared: eta_squared(&column(&all), &truths),
+                }
+            })
+            .collect()
+    });
     // 2. Scaling.
     let scaler = MinMaxScaler::fit(&raw);
     let scaled: Vec<FeatureVector> = raw.iter().map(|r| scaler.transform(r)).collect();
@@ -292,6 +339,8 @@ pub fn train(
         format_version: MODEL_FORMAT_VERSION,
         feature_names: FEATURE_NAMES.iter().map(|s| s.to_string()).collect(),
         style_names: Style::ALL.iter().map(|s| s.name().to_string()).collect(),
+        features: options.features,
+        normalization,
         scaler,
         projection: ProjectionParams {
             source: options.projection,
@@ -318,6 +367,7 @@ pub fn train(
         events_total: samples.len(),
         events_kept: kept.len(),
         events_removed: screening.removed.len(),
+        style_effect_sizes,
         outlier_flags: FEATURE_NAMES
             .iter()
             .zip(screening.flags_per_feature)

@@ -226,13 +226,14 @@ fn one_shot_scores() -> ((f64, f64), (f64, f64), f64) {
 fn one_shot_on_new_drivers_and_under_sensor_noise() {
     let ((fcm, truth), _, shift) = one_shot_scores();
     // The README's bar for one-shot recognition of new drivers: >= 90 % against the FCM labels
-    // (measured 1.00 on the realistic plant, 0.90 on the ideal one).
+    // (measured 1.00 with the curve-normalized features on the realistic plant; 1.00 with the
+    // paper's there, 0.90 with the paper's on the ideal plant).
     assert!(fcm >= 0.90, "vs FCM {fcm}");
     // Latent styles overlap on purpose; the honest figure is reported above. Always answering
     // "normal" would score 0.5, so the criterion is "better than always normal".
-    // regression guard: 0.6 was the measured value on the ideal plant (12 of 20 drivers; 0.70
-    // on the realistic one), above the 0.5 bar it stands for; a drop means the driver model or
-    // the pipeline changed.
+    // regression guard: 0.6 was the measured value with the paper's features on the ideal plant
+    // (12 of 20 drivers; 0.70 on the realistic one; 0.95 with the curve normalization), above
+    // the 0.5 bar it stands for; a drop means the driver model or the pipeline changed.
     assert!(truth > 0.5, "vs truth {truth}");
     assert!(
         truth >= 0.6,
@@ -242,12 +243,10 @@ fn one_shot_on_new_drivers_and_under_sensor_noise() {
     assert!(shift <= 0.1, "{shift}");
 }
 
-// Bar missed on the realistic plant (recognition, issue 11): the added noise costs 0.10 against
-// the FCM labels (1.00 -> 0.90) and against truth (0.70 -> 0.60), two of the 20 drivers, where
-// the design bar is 5 points. On the ideal plant it cost 0.05 against truth and gained 0.05
-// against FCM. Not loosened.
+// With the paper's features this bar was missed on the realistic plant: the added noise cost
+// 0.10 against the FCM labels (1.00 -> 0.90) and against truth (0.70 -> 0.60). With the curve
+// normalization it costs nothing (vs FCM 1.00, vs truth 0.95, both with and without noise).
 #[test]
-#[ignore = "bar missed on the realistic plant: added sensor noise costs 0.10 (bar 0.05); issue 11"]
 fn sensor_noise_costs_at_most_five_points() {
     let ((fcm, truth), (fcm_noisy, truth_noisy), _) = one_shot_scores();
     // Design bar: noise costs at most 5 points. It can also gain: drivers whose first event sits

@@ -12,6 +12,16 @@ use steerfeel_core::Style;
 use steerfeel_style::model::ProjectionSource;
 use steerfeel_style::{bpnn, train, Model, StyleError, TrainOptions};
 
+/// The paper's features: these synthetic events are three clusters of feature vectors with no
+/// vehicle behind them (their mean lateral acceleration and yaw rate do not describe a curve), so
+/// the curve normalization, which reads the radius from those two, does not apply to them.
+fn paper() -> TrainOptions {
+    TrainOptions {
+        features: steerfeel_style::FeatureSet::Paper,
+        ..TrainOptions::default()
+    }
+}
+
 fn data() -> Vec<steerfeel_style::TrainingSample> {
     let mut d = common::synthetic_features([75, 150, 75], 42);
     // Gross errors (a stuck sensor reading 20x): screening must drop exactly these.
@@ -24,7 +34,7 @@ fn data() -> Vec<steerfeel_style::TrainingSample> {
 #[test]
 fn clusters_network_and_report_on_three_overlapping_groups() {
     let samples = data();
-    let (model, r) = train(&samples, &TrainOptions::default()).expect("trains");
+    let (model, r) = train(&samples, &paper()).expect("trains");
     println!("{}", serde_json::to_string_pretty(&r).unwrap());
     assert_eq!(
         r.events_removed, 3,
@@ -59,31 +69,25 @@ fn clusters_network_and_report_on_three_overlapping_groups() {
 #[test]
 fn training_is_deterministic_for_a_seed_and_changes_with_it() {
     let samples = data();
-    let a = train(&samples, &TrainOptions::default())
+    let a = train(&samples, &paper())
         .expect("trains")
         .0
         .to_json_string();
-    let b = train(&samples, &TrainOptions::default())
+    let b = train(&samples, &paper())
         .expect("trains")
         .0
         .to_json_string();
     assert_eq!(a, b);
-    let c = train(
-        &samples,
-        &TrainOptions {
-            seed: 9,
-            ..TrainOptions::default()
-        },
-    )
-    .expect("trains")
-    .0;
+    let c = train(&samples, &TrainOptions { seed: 9, ..paper() })
+        .expect("trains")
+        .0;
     assert_ne!(a, c.to_json_string());
 }
 
 #[test]
 fn core_recognizer_classifies_like_the_offline_network() {
     let samples = data();
-    let (model, _) = train(&samples, &TrainOptions::default()).expect("trains");
+    let (model, _) = train(&samples, &paper()).expect("trains");
     let cfg = model.recognizer_config(RecognizerMode::Once);
     cfg.validate().expect("valid config");
     let w = model.network_weights();
@@ -101,7 +105,7 @@ fn paper_projection_option_is_used_and_reported() {
     let samples = data();
     let opts = TrainOptions {
         projection: ProjectionSource::Paper,
-        ..TrainOptions::default()
+        ..paper()
     };
     let (model, r) = train(&samples, &opts).expect("trains");
     assert_eq!(model.projection.source, ProjectionSource::Paper);
@@ -120,7 +124,7 @@ fn paper_projection_option_is_used_and_reported() {
 
 #[test]
 fn model_json_round_trips_and_bad_artifacts_are_refused_by_name() {
-    let (model, _) = train(&data(), &TrainOptions::default()).expect("trains");
+    let (model, _) = train(&data(), &paper()).expect("trains");
     let dir = tempfile::tempdir().expect("tmp");
     let path = dir.path().join("model.json");
     model.save(&path).expect("saves");

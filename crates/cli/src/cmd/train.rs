@@ -5,18 +5,21 @@ use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 use steerfeel_io::write_atomic;
 use steerfeel_style::text::train_text;
-use steerfeel_style::{train_from_dir, ProjectionSource, TrainOptions};
+use steerfeel_style::{train_from_dir, FeatureSet, ProjectionSource, TrainOptions};
 
 /// Shown at the end of `--help`.
 const EXAMPLES: &str = "Examples:
   steerfeel population --drivers 40 --seed 1 --out pop
   steerfeel train --logs pop --out model.json
-  steerfeel train --logs pop --out model.json --seed 7 --projection paper --report train.json";
+  steerfeel train --logs pop --out model.json --seed 7 --projection paper --report train.json
+  steerfeel train --logs pop --out paper-model.json --features paper";
 
 /// Arguments of `train`.
 ///
 /// Reads every log listed in DIR/truth.csv (our column names, SI), segments steering events,
-/// screens outliers, min-max scales, projects to 3D, clusters with Fuzzy C-Means (c = 3, m = 2)
+/// normalizes each feature against the population on a curve of the event's radius (unless
+/// --features paper), screens outliers, min-max scales, projects to 3D, clusters with Fuzzy
+/// C-Means (c = 3, m = 2)
 /// and trains the 3-10-3 network on the membership degrees, holding out 20 events per cluster.
 /// The latent styles of truth.csv are only reported (FCM-vs-truth agreement), never trained on.
 #[derive(Args)]
@@ -32,6 +35,10 @@ pub struct TrainArgs {
     /// Seed of FCM's initial memberships, the held-out draw and the network.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Event features: Table 1 normalized against the population on a curve of the event's radius
+    /// (curve), or Table 1 as measured (paper).
+    #[arg(long, value_enum, default_value_t = FeaturesArg::Curve)]
+    features: FeaturesArg,
     /// Projection to 3D: PCA fitted to the data, or the paper's printed matrix.
     #[arg(long, value_enum, default_value_t = ProjectionArg::Pca)]
     projection: ProjectionArg,
@@ -48,6 +55,15 @@ pub struct TrainArgs {
     /// Also write the full training report as JSON here.
     #[arg(long)]
     report: Option<PathBuf>,
+}
+
+/// Feature choice on the command line.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum FeaturesArg {
+    /// Table 1 normalized against the curve's radius (the default).
+    Curve,
+    /// The paper's Table 1 features as measured.
+    Paper,
 }
 
 /// Projection choice on the command line.
@@ -81,6 +97,10 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         outlier_iqr_k: args
             .outlier_k
             .unwrap_or(TrainOptions::default().outlier_iqr_k),
+        features: match args.features {
+            FeaturesArg::Curve => FeatureSet::Curve,
+            FeaturesArg::Paper => FeatureSet::Paper,
+        },
         projection: match args.projection {
             ProjectionArg::Pca => ProjectionSource::Pca,
             ProjectionArg::Paper => ProjectionSource::Paper,

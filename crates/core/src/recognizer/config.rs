@@ -3,6 +3,7 @@
 //! ([`N_COMPONENTS`], [`N_HIDDEN`], [`N_STYLES`]) live here with them; `network` evaluates them.
 
 use super::features::N_FEATURES;
+use super::normalization::FeatureNormalization;
 
 /// Principal components kept (network inputs).
 pub const N_COMPONENTS: usize = 3;
@@ -88,6 +89,9 @@ pub struct RecognizerConfig {
     pub segmentation: SegmentationConfig,
     /// Continuous-mode rule (unused in `Once` mode).
     pub continuous: ContinuousConfig,
+    /// Curve normalization of the features before scaling ([`FeatureNormalization::IDENTITY`]
+    /// for the paper's Table 1 features).
+    pub normalization: FeatureNormalization,
     /// Min-max scaler: per-feature minimum of the training data.
     pub feature_min: [f64; N_FEATURES],
     /// Min-max scaler: per-feature 1 / (max - min) of the training data.
@@ -154,6 +158,9 @@ impl RecognizerConfig {
         }
         if c.switch_events == 0 {
             return Err(OutOfRange("continuous.switch_events"));
+        }
+        if !self.normalization.is_valid() {
+            return Err(NonFinite("normalization"));
         }
         if !all_finite(&self.feature_min) {
             return Err(NonFinite("feature_min"));

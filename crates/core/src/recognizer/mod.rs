@@ -1,5 +1,6 @@
 //! Online driving-style recognizer (paper §2.3): running max and mean over a steering event,
-//! min-max scaling, PCA projection, 3-10-3 network, argmax. Allocation-free.
+//! optionally normalized against the curve's radius ([`FeatureNormalization`]), min-max scaling,
+//! PCA projection, 3-10-3 network, argmax. Allocation-free.
 //!
 //! One call per sample: [`update`]`(&config, &mut state, &input) -> output`. The configuration
 //! ([`RecognizerConfig`]) is built offline from the trained model (`steerfeel-style`), the state
@@ -15,6 +16,7 @@ mod decision;
 mod event;
 mod features;
 mod network;
+mod normalization;
 mod update;
 
 pub use config::{
@@ -27,6 +29,9 @@ pub use features::{
     event_features, FeatureVector, FEATURE_NAMES, N_FEATURES, N_SIGNALS, SIGNAL_NAMES,
 };
 pub use network::classify;
+pub use normalization::{
+    curve_radius_m, quadratic, FeatureNormalization, Quadratic, MIN_YAW_RATE_RADPS,
+};
 pub use update::{
     update, CompletedEvent, RecognizerInput, RecognizerOutput, RecognizerState, RecognizerStatus,
 };

@@ -40,7 +40,7 @@ pub enum RecognizerStatus {
 /// An event that closed on this sample and was classified.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CompletedEvent {
-    /// Its ten features.
+    /// Its ten features (Table 1, before any normalization).
     pub features: FeatureVector,
     /// Network output for it, by style index.
     pub probabilities: [f64; N_STYLES],
@@ -137,7 +137,8 @@ pub fn update(
             end_time_s,
             samples,
         } => {
-            let probabilities = classify(config, &features);
+            let normalized = config.normalization.apply(&features);
+            let probabilities = classify(config, &normalized);
             state
                 .decision
                 .add_event(config.mode, &config.continuous, &probabilities);
@@ -171,6 +172,7 @@ mod tests {
                 min_duration_s: 0.0,
             },
             continuous: ContinuousConfig::default(),
+            normalization: crate::recognizer::FeatureNormalization::IDENTITY,
             feature_min: [0.0; 10],
             feature_inv_range: [1.0; 10],
             projection_mean: [0.0; 10],

@@ -7,13 +7,15 @@
 //! - [`PathFollower`]: two-point visual model, reaction delay, neuromuscular arm, speed choice.
 //! - [`SteeringRobot`]: imposes an [`AngleProfile`] through a stiff servo; can let go.
 //! - [`HandsOff`]: zero torque.
-//! - [`StyleParams`]: the latent style parameters each driver is drawn with.
+//! - [`StyleParams`]: the latent style parameters each driver is drawn with;
+//!   [`ideal_classifier`] the recognition ceiling they allow.
 
 pub mod angle_profile;
 pub mod arm;
 pub mod context;
 pub mod delay_line;
 pub mod hands_off;
+pub mod ideal_classifier;
 pub mod noise;
 pub mod path_follower;
 pub mod speed_planner;

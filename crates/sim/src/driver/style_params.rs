@@ -51,9 +51,9 @@ fn serialize_style<S: Serializer>(style: &Style, s: S) -> Result<S::Ok, S::Error
 
 /// Mean, standard deviation, and the bounds a draw is clamped to.
 #[derive(Debug, Clone, Copy)]
-struct Spread {
-    mean: f64,
-    std_dev: f64,
+pub(super) struct Spread {
+    pub(super) mean: f64,
+    pub(super) std_dev: f64,
     min: f64,
     max: f64,
 }
@@ -68,7 +68,7 @@ const fn sp(mean: f64, std_dev: f64, min: f64, max: f64) -> Spread {
 }
 
 /// Per-style distributions, in field order of [`StyleParams`] after `style`.
-struct StyleDistribution {
+pub(super) struct StyleDistribution {
     lateral_accel_tolerance_mps2: Spread,
     straight_speed_mps: Spread,
     preview_time_s: Spread,
@@ -83,7 +83,43 @@ struct StyleDistribution {
 
 const KPH: f64 = 1.0 / 3.6;
 
-fn distribution(style: Style) -> StyleDistribution {
+impl StyleDistribution {
+    /// Every parameter's spread, in field order.
+    pub(super) fn spreads(&self) -> [Spread; 10] {
+        [
+            self.lateral_accel_tolerance_mps2,
+            self.straight_speed_mps,
+            self.preview_time_s,
+            self.steering_gain,
+            self.reaction_time_s,
+            self.max_accel_mps2,
+            self.max_brake_mps2,
+            self.steering_noise_rad,
+            self.arm_stiffness_relaxed_nm_per_rad,
+            self.arm_stiffness_firm_nm_per_rad,
+        ]
+    }
+}
+
+impl StyleParams {
+    /// Every drawn parameter, in field order (that of [`StyleDistribution::spreads`]).
+    pub(super) fn values(&self) -> [f64; 10] {
+        [
+            self.lateral_accel_tolerance_mps2,
+            self.straight_speed_mps,
+            self.preview_time_s,
+            self.steering_gain,
+            self.reaction_time_s,
+            self.max_accel_mps2,
+            self.max_brake_mps2,
+            self.steering_noise_rad,
+            self.arm_stiffness_relaxed_nm_per_rad,
+            self.arm_stiffness_firm_nm_per_rad,
+        ]
+    }
+}
+
+pub(super) fn distribution(style: Style) -> StyleDistribution {
     match style {
         Style::Aggressive => StyleDistribution {
             lateral_accel_tolerance_mps2: sp(4.5, 0.6, 1.2, 8.0),
