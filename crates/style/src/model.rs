@@ -96,10 +96,28 @@ pub struct Thresholds {
     pub off_threshold_rad: f64,
     /// Minimum event span (s).
     pub min_duration_s: f64,
-    /// Continuous mode: minimum top probability for a vote.
-    pub continuous_confidence: f64,
-    /// Continuous mode: consecutive votes to switch.
-    pub continuous_switch_events: u16,
+    /// Continuous mode: weight of the evidence so far at each new event (absent in older
+    /// files, which held the earlier vote rule: the default).
+    #[serde(default = "default_forgetting")]
+    pub continuous_forgetting: f64,
+    /// Continuous mode: log-evidence lead needed to switch.
+    #[serde(default = "default_switch_margin")]
+    pub continuous_switch_margin: f64,
+    /// Continuous mode: floor under each probability before its log.
+    #[serde(default = "default_probability_floor")]
+    pub continuous_probability_floor: f64,
+}
+
+fn default_forgetting() -> f64 {
+    ContinuousConfig::default().forgetting
+}
+
+fn default_switch_margin() -> f64 {
+    ContinuousConfig::default().switch_margin
+}
+
+fn default_probability_floor() -> f64 {
+    ContinuousConfig::default().probability_floor
 }
 
 impl Thresholds {
@@ -109,8 +127,9 @@ impl Thresholds {
             on_threshold_rad: seg.on_threshold_rad,
             off_threshold_rad: seg.off_threshold_rad,
             min_duration_s: seg.min_duration_s,
-            continuous_confidence: cont.confidence,
-            continuous_switch_events: cont.switch_events,
+            continuous_forgetting: cont.forgetting,
+            continuous_switch_margin: cont.switch_margin,
+            continuous_probability_floor: cont.probability_floor,
         }
     }
 
@@ -388,8 +407,9 @@ impl Model {
             mode,
             segmentation: self.thresholds.segmentation(),
             continuous: ContinuousConfig {
-                confidence: self.thresholds.continuous_confidence,
-                switch_events: self.thresholds.continuous_switch_events,
+                forgetting: self.thresholds.continuous_forgetting,
+                switch_margin: self.thresholds.continuous_switch_margin,
+                probability_floor: self.thresholds.continuous_probability_floor,
             },
             normalization: self.feature_normalization(),
             feature_min: to_arr(&self.scaler.min),

@@ -47,21 +47,30 @@ impl Default for SegmentationConfig {
     }
 }
 
-/// The continuous mode's decision rule.
+/// The continuous mode's decision rule: a running posterior with forgetting and a margin
+/// (`DecisionState::add_event`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContinuousConfig {
-    /// An event votes for a change only if its top probability is at least this. Default 0.6.
-    pub confidence: f64,
-    /// Consecutive confident votes for the same new style needed to switch. Default 2: one odd
-    /// event never switches, a sustained change is followed after two events.
-    pub switch_events: u16,
+    /// Weight of the evidence so far when a new event arrives, 0..1. Default 0.7: an event's
+    /// weight halves after two more events, so the decision rests on about the last
+    /// `1 / (1 - 0.7)` = 3.3 events' worth of evidence and still follows a change of style.
+    pub forgetting: f64,
+    /// Lead in log evidence (natural log) another style needs over the current one to replace
+    /// it. Default ln 4: four times as likely. With the forgetting above, one odd event, however
+    /// confident, never switches after a run of consistent ones, and two to three confident
+    /// events of a new style do.
+    pub switch_margin: f64,
+    /// Each probability is floored here before its log, so one overconfident event cannot
+    /// outweigh all the others. Default 0.02 (a log ratio of at most ln 50 = 3.9 per event).
+    pub probability_floor: f64,
 }
 
 impl Default for ContinuousConfig {
     fn default() -> Self {
         ContinuousConfig {
-            confidence: 0.6,
-            switch_events: 2,
+            forgetting: 0.7,
+            switch_margin: core::f64::consts::LN_2 * 2.0,
+            probability_floor: 0.02,
         }
     }
 }
@@ -150,14 +159,23 @@ impl RecognizerConfig {
             return Err(OutOfRange("segmentation.min_duration_s"));
         }
         let c = &self.continuous;
-        if !c.confidence.is_finite() {
-            return Err(NonFinite("continuous.confidence"));
+        if !c.forgetting.is_finite() {
+            return Err(NonFinite("continuous.forgetting"));
         }
-        if !(0.0..=1.0).contains(&c.confidence) {
-            return Err(OutOfRange("continuous.confidence"));
+        if !(0.0..1.0).contains(&c.forgetting) {
+            return Err(OutOfRange("continuous.forgetting"));
         }
-        if c.switch_events == 0 {
-            return Err(OutOfRange("continuous.switch_events"));
+        if !c.switch_margin.is_finite() {
+            return Err(NonFinite("continuous.switch_margin"));
+        }
+        if c.switch_margin < 0.0 {
+            return Err(OutOfRange("continuous.switch_margin"));
+        }
+        if !c.probability_floor.is_finite() {
+            return Err(NonFinite("continuous.probability_floor"));
+        }
+        if !(c.probability_floor > 0.0 && c.probability_floor < 1.0) {
+            return Err(OutOfRange("continuous.probability_floor"));
         }
         if !self.normalization.is_valid() {
             return Err(NonFinite("normalization"));

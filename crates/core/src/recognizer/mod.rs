@@ -8,8 +8,9 @@
 //!
 //! Two decision modes ([`RecognizerMode`]):
 //! - `Once`, the paper's: the first completed event decides and a Flag locks the style.
-//! - `Continuous`, the paper's future work: every event is classified; a different style replaces
-//!   the current one only after `switch_events` consecutive confident events vote for it.
+//! - `Continuous`, the paper's future work: every event is classified and its log probabilities
+//!   accumulate, with forgetting, into a running posterior; another style replaces the current
+//!   one when its evidence leads by `switch_margin`.
 
 mod config;
 mod decision;
