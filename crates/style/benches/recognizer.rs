@@ -118,6 +118,11 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
+    // The same with the curve normalization (the default): its fit is ten pairs of 3 x 3
+    // least-squares problems, so the cost is the pipeline's.
+    g.bench_function("train_300_events_curve", |b| {
+        b.iter(|| train(black_box(&samples), &TrainOptions::default()))
+    });
     g.finish();
 }
 
