@@ -80,13 +80,15 @@ pub fn train_offline(runs: &[DriverRun], seed: u64) -> Result<Offline, DemoError
 /// The online result and the confusion of FCM labels (rows) against the recognizer (columns).
 #[derive(Debug, Clone)]
 pub struct Online {
-    /// Per-driver scores.
+    /// Per-driver scores, one-shot (the paper's Flag).
     pub score: PopulationScore,
+    /// The same drivers in continuous mode (evidence accumulated over every event).
+    pub continuous: PopulationScore,
     /// FCM label of the used events (rows) against recognized style (columns).
     pub confusion_vs_fcm: [[usize; N_STYLES]; N_STYLES],
 }
 
-/// Runs the one-shot recognizer over each new driver's drive.
+/// Runs the one-shot and the continuous recognizer over each new driver's drive.
 pub fn recognize_online(model: &Model, runs: &[DriverRun]) -> Online {
     let inputs: Vec<_> = runs.iter().map(|r| recognizer_inputs(&r.trace)).collect();
     let ids: Vec<String> = runs.iter().map(|r| r.driver.to_string()).collect();
@@ -107,6 +109,7 @@ pub fn recognize_online(model: &Model, runs: &[DriverRun]) -> Online {
     let score = score_drivers(model, &logs, RecognizerMode::Once);
     Online {
         confusion_vs_fcm: score.confusion_vs_fcm,
+        continuous: score_drivers(model, &logs, RecognizerMode::Continuous),
         score,
     }
 }

@@ -4,7 +4,7 @@
 use steerfeel_core::Style;
 use steerfeel_report::{
     Axis, Cell, ConfusionChart, Figure, HistogramChart, NamedValues, Report, Rgb, ScatterChart,
-    Table,
+    Series, Table, XyChart,
 };
 
 use super::common::{matrix, style_color, STYLE_LABELS};
@@ -158,4 +158,83 @@ pub fn recognition_section(r: &mut Report, s: &Summary, offline: &Offline, onlin
         ]);
     }
     sec.table(t);
+    against_truth(sec, s, online);
+}
+
+/// Recognition against the drivers' latent style: the features, their effect sizes, continuous
+/// mode's accuracy against the events seen, and the ceiling.
+fn against_truth(sec: &mut steerfeel_report::Section, s: &Summary, online: &Online) {
+    let on = &s.online;
+    let ceiling = on
+        .accuracy_ideal_vs_truth
+        .map_or("-".to_string(), |a| format!("{:.1} %", 100.0 * a));
+    sec.paragraph(format!(
+        "Against the drivers' latent style (issue 11). Features: {} (Table 1 each measured \
+         against the training population on a curve of the event's own radius, mean |a_y| / mean \
+         |r|^2; `paper` is Table 1 as measured). One-shot: {:.1} % of the new drivers; continuous \
+         mode, which accumulates the evidence of every event: {:.1} % ({:.1} % against the FCM \
+         labels). The ceiling, the ideal classifier that knows every latent parameter and the \
+         distributions they were drawn from: {ceiling}. One population only; \
+         crates/style/README.md gives the spread over five seeds.",
+        s.offline.features,
+        100.0 * on.accuracy_vs_truth,
+        100.0 * on.continuous_accuracy_vs_truth,
+        100.0 * on.continuous_accuracy_vs_fcm,
+    ));
+    let all_events = online
+        .continuous
+        .rows
+        .iter()
+        .map(|r| r.events_used)
+        .max()
+        .unwrap_or(0) as f64;
+    let after = &on.continuous_accuracy_after_events;
+    let x: Vec<f64> = after
+        .iter()
+        .map(|a| a.events.map_or(all_events, f64::from))
+        .collect();
+    let truth: Vec<f64> = after.iter().map(|a| a.vs_truth).collect();
+    let fcm: Vec<f64> = after.iter().map(|a| a.vs_fcm).collect();
+    let flat = |v: f64| vec![v; x.len()];
+    let mut chart = XyChart::new(
+        "Continuous recognition against the events seen",
+        Axis::unitless("Events classified"),
+        Axis::unitless("Accuracy").with_range(0.0, 1.05),
+    )
+    .with_series(Series::line_points(
+        "Continuous vs latent style",
+        &x,
+        &truth,
+    ))
+    .with_series(Series::line_points("Continuous vs FCM labels", &x, &fcm))
+    .with_series(Series::line(
+        "One-shot vs latent style",
+        &x,
+        &flat(on.accuracy_vs_truth),
+    ));
+    if let Some(ideal) = on.accuracy_ideal_vs_truth {
+        chart = chart.with_series(Series::line("Ideal classifier (ceiling)", &x, &flat(ideal)));
+    }
+    sec.figure(Figure::new(
+        "accuracy-vs-events",
+        "Accuracy of the continuous decision after 1, 3, 5 and all of a driver's events (a \
+         driver with fewer counts with its last decision), against the one-shot decision and the \
+         ideal classifier's ceiling.",
+        chart,
+    ));
+    if let Some(effects) = &s.offline.style_effect_sizes {
+        let mut t = Table::new(["feature", "eta^2, Table 1 value", "eta^2, clustered value"])
+            .with_caption(
+                "Effect size of the latent style on each feature over the kept training events \
+                 (one-way ANOVA eta^2): before and after the curve normalization.",
+            );
+        for e in effects {
+            t.push_row(vec![
+                Cell::text(&e.feature),
+                Cell::number(e.eta_squared_raw, 3),
+                Cell::number(e.eta_squared, 3),
+            ]);
+        }
+        sec.table(t);
+    }
 }

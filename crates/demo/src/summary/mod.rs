@@ -118,6 +118,8 @@ impl Summary {
                 simulated_s: simulated_s(training),
             },
             offline: OfflineSummary {
+                features: r.options.features.name(),
+                style_effect_sizes: r.style_effect_sizes.clone(),
                 events_total: r.events_total,
                 events_kept: r.events_kept,
                 explained_variance_ratio: r.explained_variance_ratio.clone(),
@@ -143,6 +145,10 @@ impl Summary {
                 accuracy_vs_truth: s.accuracy_vs_truth,
                 confusion_vs_fcm: online.confusion_vs_fcm,
                 confusion_vs_truth: s.confusion_vs_truth,
+                accuracy_ideal_vs_truth: s.accuracy_ideal_vs_truth,
+                continuous_accuracy_vs_truth: online.continuous.accuracy_vs_truth,
+                continuous_accuracy_vs_fcm: online.continuous.accuracy_vs_fcm,
+                continuous_accuracy_after_events: online.continuous.accuracy_after_events.clone(),
                 rows: s.rows.clone(),
             },
             feel_runs: runs

@@ -24,6 +24,10 @@ pub struct PopulationSummary {
 /// The offline model.
 #[derive(Debug, Clone, Serialize)]
 pub struct OfflineSummary {
+    /// The features clustered (`curve` or `paper`).
+    pub features: &'static str,
+    /// Per feature, the one-way ANOVA eta^2 of the latent style, Table 1 and clustered value.
+    pub style_effect_sizes: Option<Vec<steerfeel_style::FeatureEffect>>,
     /// Steering events found.
     pub events_total: usize,
     /// Events kept by screening.
@@ -75,6 +79,15 @@ pub struct OnlineSummary {
     pub confusion_vs_fcm: [[usize; N_STYLES]; N_STYLES],
     /// Latent truth (rows) against recognized (columns).
     pub confusion_vs_truth: [[usize; N_STYLES]; N_STYLES],
+    /// The ceiling: the ideal classifier (latent parameters, generating distributions) against
+    /// the latent style.
+    pub accuracy_ideal_vs_truth: Option<f64>,
+    /// Continuous mode on the same drivers: accuracy against latent truth after every event.
+    pub continuous_accuracy_vs_truth: f64,
+    /// Continuous mode: against the plurality FCM label of the events used.
+    pub continuous_accuracy_vs_fcm: f64,
+    /// Continuous mode: accuracy after 1, 3, 5 and all events.
+    pub continuous_accuracy_after_events: Vec<steerfeel_style::AccuracyAfterEvents>,
     /// Per driver.
     pub rows: Vec<PopulationRow>,
 }
