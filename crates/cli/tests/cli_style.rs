@@ -176,14 +176,36 @@ fn train_and_recognize_a_simulated_population() {
 /// Every bad input: one clear line naming the problem, non-zero exit, no output file.
 fn bad_logs_and_models(d: &Path, model: &Path, good_log: &Path) {
     let text = std::fs::read_to_string(good_log).unwrap();
-    let mut lines: Vec<String> = text.lines().take(400).map(String::from).collect();
-    let header = lines[0].clone();
+    let full: Vec<String> = text.lines().take(400).map(String::from).collect();
     let write = |name: &str, lines: &[String]| {
         let p = d.join(name);
         std::fs::write(&p, lines.join("\n") + "\n").unwrap();
         p
     };
     let rec = |log: &Path| recognize(model, &["--log", s(log), "--json"]);
+
+    // A steerfeel log is read through its measured `ecu_` columns: a bad cell there is named.
+    let full_cols: Vec<&str> = full[0].split(',').collect();
+    let ecu_speed = full_cols.iter().position(|c| *c == "ecu_speed_mps").unwrap();
+    let mut bad = full.clone();
+    let mut cells: Vec<&str> = bad[20].split(',').collect();
+    cells[ecu_speed] = "NaN";
+    bad[20] = cells.join(",");
+    let p = write("ecu-nan.csv", &bad);
+    fails_with(&rec(&p), &["ecu-nan.csv:21", "ecu_speed_mps", "not finite"]);
+
+    // The rest on a log in our own names without the measured columns (any other log source).
+    let keep: Vec<usize> = (0..full_cols.len())
+        .filter(|&i| !full_cols[i].starts_with("ecu_"))
+        .collect();
+    let mut lines: Vec<String> = full
+        .iter()
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            keep.iter().map(|&i| cells[i]).collect::<Vec<_>>().join(",")
+        })
+        .collect();
+    let header = lines[0].clone();
 
     // Missing column.
     let cols: Vec<&str> = header.split(',').collect();

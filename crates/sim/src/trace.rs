@@ -188,18 +188,20 @@ pub fn trace_to_csv(trace: &[Sample], columns: CsvColumns) -> String {
     out
 }
 
-/// The online recognizer's view of a trace: the seven signals it watches, sample by sample.
+/// The online recognizer's view of a trace: the seven signals it watches, sample by sample, as
+/// the ECU measured them (the `ecu_` fields: noise, resolution, bias, bus rate and latency; with
+/// ideal sensors they equal the state), which is what the recognizer on an ECU reads.
 pub fn recognizer_inputs(trace: &[Sample]) -> Vec<steerfeel_core::recognizer::RecognizerInput> {
     trace
         .iter()
         .map(|s| steerfeel_core::recognizer::RecognizerInput {
             time_s: s.time_s,
-            speed_mps: s.speed_mps,
-            steering_wheel_angle_rad: s.steering_wheel_angle_rad,
-            steering_wheel_rate_radps: s.steering_wheel_rate_radps,
-            torsion_bar_torque_nm: s.torsion_bar_torque_nm,
-            lateral_accel_mps2: s.lateral_accel_mps2,
-            yaw_rate_radps: s.yaw_rate_radps,
+            speed_mps: s.ecu_speed_mps,
+            steering_wheel_angle_rad: s.ecu_steering_wheel_angle_rad,
+            steering_wheel_rate_radps: s.ecu_steering_wheel_rate_radps,
+            torsion_bar_torque_nm: s.ecu_torsion_bar_torque_nm,
+            lateral_accel_mps2: s.ecu_lateral_accel_mps2,
+            yaw_rate_radps: s.ecu_yaw_rate_radps,
         })
         .collect()
 }

@@ -158,7 +158,45 @@ impl Default for ColumnMap {
     }
 }
 
+/// Prefix of the columns in a steerfeel log that hold what the ECU measured.
+pub const MEASURED_PREFIX: &str = "ecu_";
+
 impl ColumnMap {
+    /// Our own column names with the measured prefix: `ecu_speed_mps` and so on (time stays
+    /// `time_s`). In a steerfeel log these are what the ECU's sensors read (noise, resolution,
+    /// bias, bus rate and latency; docs/plant.md), which is what the recognizer on an ECU sees.
+    pub fn measured() -> Self {
+        ColumnMap {
+            specs: Signal::ALL
+                .iter()
+                .map(|&s| {
+                    let mut spec = ColumnSpec::identity(s);
+                    if s != Signal::Time {
+                        spec.column = format!("{MEASURED_PREFIX}{}", s.name());
+                    }
+                    (s, spec)
+                })
+                .collect(),
+        }
+    }
+
+    /// The map for a log in our column names: [`Self::measured`] when its header has every
+    /// measured column (a steerfeel simulation log), else the default (the signals as named).
+    pub fn for_log(path: &Path) -> Result<Self, StyleError> {
+        use std::io::BufRead;
+        let file = std::fs::File::open(path).map_err(|e| StyleError::io(path, e))?;
+        let mut header = String::new();
+        std::io::BufReader::new(file)
+            .read_line(&mut header)
+            .map_err(|e| StyleError::io(path, e))?;
+        let columns: Vec<&str> = header.trim_end().split(',').map(str::trim).collect();
+        let measured = Self::measured();
+        let has_all = Signal::ALL
+            .iter()
+            .all(|&s| columns.contains(&measured.spec(s).column.as_str()));
+        Ok(if has_all { measured } else { Self::default() })
+    }
+
     /// The spec for a signal.
     pub fn spec(&self, signal: Signal) -> &ColumnSpec {
         // Every signal has an entry: `default()` fills all and parsing only replaces entries.

@@ -145,10 +145,10 @@ pub fn train_from_dir(
     } else {
         logs_without_truth(dir)?
     };
-    let map = ColumnMap::default();
     let mut samples = Vec::new();
     for row in &truth {
-        let log = read_log(&row.log, &map)?;
+        // What the ECU measured, when the log has it (a steerfeel population).
+        let log = read_log(&row.log, &ColumnMap::for_log(&row.log)?)?;
         for e in segment_events(&log.samples, &options.segmentation) {
             samples.push(TrainingSample {
                 features: e.features,
@@ -245,10 +245,9 @@ pub fn score_population(
     mode: RecognizerMode,
 ) -> Result<PopulationScore, StyleError> {
     let truth = read_truth(dir)?;
-    let map = ColumnMap::default();
     let mut logs = Vec::with_capacity(truth.len());
     for t in &truth {
-        logs.push(read_log(&t.log, &map)?);
+        logs.push(read_log(&t.log, &ColumnMap::for_log(&t.log)?)?);
     }
     let names: Vec<String> = truth
         .iter()

@@ -150,14 +150,23 @@ pub fn recognize_samples(
     }
 }
 
-/// Reads a log through `column_map` (our own names in SI when `None`) and recognizes it.
+/// Reads a log through `column_map` and recognizes it. With `None`, our own names in SI: the
+/// measured `ecu_` columns when the log has them all (a steerfeel simulation log), else the
+/// signals as named ([`ColumnMap::for_log`]).
 pub fn recognize_log(
     model: &Model,
     log_path: &Path,
     mode: RecognizerMode,
     column_map: Option<&ColumnMap>,
 ) -> Result<RecognitionReport, StyleError> {
-    let default_map = ColumnMap::default();
-    let log = read_log(log_path, column_map.unwrap_or(&default_map))?;
+    let own_map;
+    let map = match column_map {
+        Some(m) => m,
+        None => {
+            own_map = ColumnMap::for_log(log_path)?;
+            &own_map
+        }
+    };
+    let log = read_log(log_path, map)?;
     Ok(recognize_samples(model, &log.samples, mode))
 }

@@ -1,8 +1,9 @@
 //! Recognition scored against the drivers' latent style over several seeds (issue 11, "What it
 //! must show"): for each seed S, train on 28 drivers of `steerfeel population --seed S` and score
 //! 20 new drivers of seed S + 500, on the default (realistic) plant with the baseline EPS, with
-//! the curve-normalized features (the default) and with the paper's. The seeds were chosen
-//! before measuring and are not the ones the features were explored on (11-13).
+//! the curve-normalized features (the default) and with the paper's, on what the ECU measured
+//! (`trace::recognizer_inputs`). The seeds were chosen before measuring and are not the ones the
+//! features were explored on (11-13).
 //!
 //! About 240 course drives in all (~2.5 min CPU): the figures are computed once and shared.
 
@@ -199,12 +200,13 @@ fn one_shot_agrees_with_the_fcm_labels_on_every_seed() {
     }
 }
 
-// Bars missed (issue 11), measured on seeds 21-25: one-shot against truth mean 0.77 (0.60 /
-// 0.80 / 0.85 / 0.90 / 0.70; bars: mean 0.80, none below 0.65), continuous mean 0.86 (0.85 /
-// 0.80 / 1.00 / 0.95 / 0.70; bar 0.95). The paper's features: one-shot 0.65, continuous 0.64.
-// The ideal classifier: 1.00, 1.00, 1.00, 1.00, 0.95. Not loosened (crates/style/README.md).
+// Bars missed (issue 11), measured on seeds 21-25 on the ECU's signals: one-shot against truth
+// mean 0.74 (0.60 / 0.80 / 0.80 / 0.80 / 0.70; bars: mean 0.80, none below 0.65), continuous
+// mean 0.86 (0.90 / 0.80 / 0.95 / 0.95 / 0.70; bar 0.95). The paper's features: one-shot 0.60,
+// continuous 0.64. The ideal classifier: 1.00, 1.00, 1.00, 1.00, 0.95. Not loosened
+// (crates/style/README.md).
 #[test]
-#[ignore = "issue 11 bars missed: one-shot vs truth mean 0.77 (bar 0.80), continuous 0.86 (bar 0.95); crates/style/README.md"]
+#[ignore = "issue 11 bars missed: one-shot vs truth mean 0.74 (bar 0.80), continuous 0.86 (bar 0.95); crates/style/README.md"]
 fn recognition_meets_the_issues_bars_against_truth() {
     let r = results();
     let mut missed = Vec::new();
