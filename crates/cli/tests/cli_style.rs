@@ -186,7 +186,10 @@ fn bad_logs_and_models(d: &Path, model: &Path, good_log: &Path) {
 
     // A steerfeel log is read through its measured `ecu_` columns: a bad cell there is named.
     let full_cols: Vec<&str> = full[0].split(',').collect();
-    let ecu_speed = full_cols.iter().position(|c| *c == "ecu_speed_mps").unwrap();
+    let ecu_speed = full_cols
+        .iter()
+        .position(|c| *c == "ecu_speed_mps")
+        .unwrap();
     let mut bad = full.clone();
     let mut cells: Vec<&str> = bad[20].split(',').collect();
     cells[ecu_speed] = "NaN";

@@ -13,7 +13,7 @@ pub struct ControllerConfig {
     dt_s: f64,
     pub(crate) accel_coefficient: f64,
     pub(crate) rtc_coefficients: crate::return_to_center::ReturnToCenterCoefficients,
-    pub(crate) vehicle_derivative_coefficient: f64,
+    pub(crate) vehicle_coefficients: crate::vehicle_loop::VehicleLoopCoefficients,
     pub(crate) blend_rate_per_step: f64,
     pub(crate) transient_damping_coefficient: f64,
     pub(crate) recovery_steps: u32,
@@ -42,8 +42,8 @@ impl ControllerConfig {
                 torque: lowpass_coefficient(c.return_to_center.torque_filter_s, dt_s),
                 activation: lowpass_coefficient(c.return_to_center.activation_smoothing_s, dt_s),
             },
-            vehicle_derivative_coefficient: lowpass_coefficient(
-                c.vehicle_loop.derivative_filter_s,
+            vehicle_coefficients: crate::vehicle_loop::VehicleLoopCoefficients::new(
+                &c.vehicle_loop,
                 dt_s,
             ),
             estimate_coefficients: crate::estimate::EstimateCoefficients::new(&c.estimate, dt_s),

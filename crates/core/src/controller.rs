@@ -247,7 +247,7 @@ fn step_core<T: PositionTracker>(
                 || state.last_limited != LimitDirection::None,
             measured_weight: blend.weight,
         },
-        config.vehicle_derivative_coefficient,
+        &config.vehicle_coefficients,
         dt,
     );
     let target_angle = vl.target_angle_rad;

@@ -185,12 +185,34 @@ pub struct VehicleLoopInput {
     pub measured_weight: f64,
 }
 
-/// One step. `derivative_coefficient` is the low-pass coefficient of the derivative filter.
+/// The loop's low-pass coefficients for one controller period, computed once per configuration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VehicleLoopCoefficients {
+    /// The derivative filter's.
+    pub derivative: f64,
+    /// The grip check's linear-range prediction lag.
+    pub grip_prediction: f64,
+    /// Each of the grip factor's two stages.
+    pub grip_stage: f64,
+}
+
+impl VehicleLoopCoefficients {
+    /// For `cal` at the controller period `dt_s`.
+    pub fn new(cal: &VehicleLoopCalibration, dt_s: f64) -> Self {
+        Self {
+            derivative: lowpass_coefficient(cal.derivative_filter_s, dt_s),
+            grip_prediction: lowpass_coefficient(cal.grip_prediction_lag_s, dt_s),
+            grip_stage: lowpass_coefficient(0.5 * cal.grip_filter_s, dt_s),
+        }
+    }
+}
+
+/// One step, with the coefficients of [`VehicleLoopCoefficients::new`] for this `dt_s`.
 pub fn update(
     cal: &VehicleLoopCalibration,
     state: &mut VehicleLoopState,
     input: &VehicleLoopInput,
-    derivative_coefficient: f64,
+    coefficients: &VehicleLoopCoefficients,
     dt_s: f64,
 ) -> VehicleLoopOutput {
     let gain = angle_per_intensity(cal, input.speed_mps);
@@ -208,8 +230,8 @@ pub fn update(
     // response time so a transient (the yaw build-up) does not read as a saturated tire. The check
     // fades in between grip_check_min and twice that, and the factor itself is low-passed, so the
     // correction it scales never steps.
-    state.predicted_mps2 += lowpass_coefficient(cal.grip_prediction_lag_s, dt_s)
-        * (steady_prediction - state.predicted_mps2);
+    state.predicted_mps2 +=
+        coefficients.grip_prediction * (steady_prediction - state.predicted_mps2);
     let predicted = state.predicted_mps2;
     let trust = smoothstep(
         cal.grip_check_min_mps2,
@@ -223,7 +245,7 @@ pub fn update(
         1.0
     };
     let instant_grip = 1.0 - trust * (1.0 - ratio_grip);
-    let stage = lowpass_coefficient(0.5 * cal.grip_filter_s, dt_s);
+    let stage = coefficients.grip_stage;
     state.grip_stage += stage * (instant_grip - state.grip_stage);
     state.grip_factor += stage * (state.grip_stage - state.grip_factor);
     let grip_factor = state.grip_factor;
@@ -247,7 +269,10 @@ pub fn update(
         .integral_mps2
         .clamp(-cal.integrator_limit_mps2, cal.integrator_limit_mps2);
 
-    let d = cal.kd_s * state.derivative.update(error, derivative_coefficient, dt_s);
+    let d = cal.kd_s
+        * state
+            .derivative
+            .update(error, coefficients.derivative, dt_s);
     let p = cal.kp * error;
     let correction = (effective_grip * (p + d) + state.integral_mps2)
         .clamp(-cal.correction_limit_mps2, cal.correction_limit_mps2);
@@ -285,7 +310,13 @@ mod tests {
         let c = Calibration::default().vehicle_loop;
         let mut s = VehicleLoopState::default();
         let g = angle_per_intensity(&c, 25.0);
-        let o = update(&c, &mut s, &input(2.0, 2.0, 2.0 * g), 0.05, 0.001);
+        let o = update(
+            &c,
+            &mut s,
+            &input(2.0, 2.0, 2.0 * g),
+            &VehicleLoopCoefficients::new(&c, 0.001),
+            0.001,
+        );
         assert_eq!(o.nominal_intensity_mps2, 2.0);
         assert!((o.target_angle_rad - 2.0 * g).abs() < 1e-12);
     }
@@ -296,7 +327,13 @@ mod tests {
         let mut s = VehicleLoopState::default();
         let g = angle_per_intensity(&c, 25.0);
         for _ in 0..1000 {
-            update(&c, &mut s, &input(2.0, 1.9, 1.9 * g), 0.05, 0.001);
+            update(
+                &c,
+                &mut s,
+                &input(2.0, 1.9, 1.9 * g),
+                &VehicleLoopCoefficients::new(&c, 0.001),
+                0.001,
+            );
         }
         // 1 s of 0.1 m/s^2 error at Ki = 1.5 /s.
         assert!((s.integral_mps2 - 0.15).abs() < 1e-6, "{}", s.integral_mps2);
@@ -310,7 +347,13 @@ mod tests {
         let g = angle_per_intensity(&c, 25.0);
         let mut o = VehicleLoopOutput::default();
         for _ in 0..10_000 {
-            o = update(&c, &mut s, &input(6.0, 2.9, 6.0 * g), 0.05, 0.001);
+            o = update(
+                &c,
+                &mut s,
+                &input(6.0, 2.9, 6.0 * g),
+                &VehicleLoopCoefficients::new(&c, 0.001),
+                0.001,
+            );
         }
         assert!(o.grip_factor < 1e-6, "{}", o.grip_factor);
         assert!(s.integral_mps2.abs() < 1e-6, "{}", s.integral_mps2);
