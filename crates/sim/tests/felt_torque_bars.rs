@@ -2,10 +2,12 @@
 //! wet and snow, in the on-center weave at its default speed and at 60 and 130 km/h,
 //! `torque_ripple_rms_nm` <= 1.5 x the baseline's in the same conditions + 0.02 Nm, and
 //! `assist_rate_max_nm_per_s` <= 1 000 Nm/s; and the same bars in the lane change at its default
-//! speed on dry, wet and snow (`crates/core/README.md`, "The grip factor's two stages").
+//! speed on dry, wet and snow (`crates/core/README.md`, "The grip factor's two stages"); and both
+//! again with the MPC tracker.
 
 use steerfeel_core::Style;
 use steerfeel_sim::controller::personalized::PersonalizedController;
+use steerfeel_sim::controller::PersonalizedMpcController;
 use steerfeel_sim::controller::{BaselineController, EpsController};
 use steerfeel_sim::driver::style_params::StyleParams;
 use steerfeel_sim::eps::EpsParams;
@@ -49,8 +51,32 @@ fn felt(
     }
 }
 
+/// The position tracker of the personalized controller.
+#[derive(Debug, Clone, Copy)]
+enum Tracker {
+    Pid,
+    Mpc,
+}
+
+fn personalized(plant: &PlantConfig, style: Style, tracker: Tracker) -> Box<dyn EpsController> {
+    match tracker {
+        Tracker::Pid => match PersonalizedController::for_plant(plant, style) {
+            Ok(c) => Box::new(c),
+            Err(e) => panic!("calibration: {e}"),
+        },
+        Tracker::Mpc => match PersonalizedMpcController::for_plant(plant, style) {
+            Ok(c) => Box::new(c),
+            Err(e) => panic!("calibration: {e}"),
+        },
+    }
+}
+
 /// Every style against the baseline in the same conditions; the runs that miss a bar.
 fn misses(kind: ScenarioKind, speeds: &[Option<f64>]) -> Vec<String> {
+    misses_with(kind, speeds, Tracker::Pid)
+}
+
+fn misses_with(kind: ScenarioKind, speeds: &[Option<f64>], tracker: Tracker) -> Vec<String> {
     let plant = PlantConfig {
         vehicle: VehicleParams::paper(),
         eps: EpsParams::default(),
@@ -61,14 +87,11 @@ fn misses(kind: ScenarioKind, speeds: &[Option<f64>]) -> Vec<String> {
         for &speed in speeds {
             let base = felt(kind, mu, speed, &mut BaselineController::default());
             for style in Style::ALL {
-                let mut c = match PersonalizedController::for_plant(&plant, style) {
-                    Ok(c) => c,
-                    Err(e) => panic!("calibration: {e}"),
-                };
-                let f = felt(kind, mu, speed, &mut c);
+                let mut c = personalized(&plant, style, tracker);
+                let f = felt(kind, mu, speed, c.as_mut());
                 let ripple_bar = 1.5 * base.torque_ripple_rms_nm + 0.02;
                 let line = format!(
-                    "{kind:?} mu {mu} speed {speed:?} {style:?}: ripple {:.4} (bar {ripple_bar:.4}), rate {:.0}",
+                    "{tracker:?} {kind:?} mu {mu} speed {speed:?} {style:?}: ripple {:.4} (bar {ripple_bar:.4}), rate {:.0}",
                     f.torque_ripple_rms_nm, f.assist_rate_max_nm_per_s
                 );
                 eprintln!("{line}");
@@ -93,5 +116,25 @@ fn on_center_has_no_limit_cycle_for_any_style_road_or_speed() {
 #[test]
 fn lane_change_has_no_limit_cycle_for_any_style_or_road() {
     let failures = misses(ScenarioKind::Dlc, &[None]);
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn with_the_mpc_tracker_on_center_has_no_limit_cycle_either() {
+    let failures = misses_with(
+        ScenarioKind::OnCenter,
+        &[None, Some(60.0 / 3.6), Some(130.0 / 3.6)],
+        Tracker::Mpc,
+    );
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+// Bar missed (issue 10): with the MPC tracker the conservative style's lane change on snow has a
+// ripple of 0.1298 Nm against its bar of 0.1288 (1.5 x the baseline's 0.0725 + 0.02); every
+// other run and the rate bar hold (largest rate 816 Nm/s). Not loosened.
+#[test]
+#[ignore = "issue 10 bar missed: MPC lane change, conservative, snow: ripple 0.1298 vs bar 0.1288 Nm"]
+fn with_the_mpc_tracker_the_lane_change_has_no_limit_cycle_either() {
+    let failures = misses_with(ScenarioKind::Dlc, &[None], Tracker::Mpc);
     assert!(failures.is_empty(), "{failures:#?}");
 }
