@@ -208,3 +208,76 @@ fn fcm_matches_scikit_fuzzy_cmeans_from_the_same_start() {
         ours.iterations
     );
 }
+
+#[test]
+fn curve_normalization_and_effect_size_match_numpy_and_scipy() {
+    use steerfeel_core::recognizer::{curve_radius_m, FeatureVector};
+    use steerfeel_core::Style;
+    let Some(python) = steerfeel_testkit::require_or_skip(
+        steerfeel_testkit::Tool::PyrefPython,
+        "curve_normalization_and_effect_size_match_numpy_and_scipy",
+    ) else {
+        return;
+    };
+    // Events on three radii by three styles: feature 0 depends on the radius, the style and a
+    // spread that grows with the radius; features 4 and 6 carry the radius (mean a_y = R r^2).
+    let mut rng = steerfeel_style::rng::SplitMix64::new(31);
+    let mut features: Vec<FeatureVector> = Vec::new();
+    let mut styles = Vec::new();
+    for i in 0..600 {
+        let radius = [40.0, 100.0, 250.0][i % 3];
+        let style = Style::ALL[[0, 1, 1, 2][(i / 3) % 4]];
+        let l = f64::ln(radius);
+        let r = 0.15 + 0.05 * rng.uniform(0.0, 1.0);
+        let mut f = [0.0; 10];
+        f[0] = 3.0 - 0.4 * l
+            + 0.02 * l * l
+            + [0.5, 0.0, -0.4][style.index()]
+            + 0.1 * (0.2 * l).exp() * rng.normal();
+        f[4] = radius * r * r;
+        f[6] = r;
+        features.push(f);
+        styles.push(Some(style));
+    }
+    let params = steerfeel_style::fit_normalization(&features);
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("norm.csv");
+    let rows: Vec<[f64; 3]> = features
+        .iter()
+        .zip(&styles)
+        .map(|(f, s)| {
+            [
+                curve_radius_m(f).ln(),
+                f[0],
+                s.map_or(0, |s| s.index()) as f64,
+            ]
+        })
+        .collect();
+    write_rows(&input, &rows);
+    let reference = run(&python, "normalize_ref.py", &[&input], &[]);
+    let mean = floats(&reference["mean_coefficients"]);
+    let log_scale = floats(&reference["log_scale_coefficients"]);
+    // Same least squares: the fitted functions agree over the radii's range (their coefficients
+    // are ill-conditioned, so compare values).
+    for r in [40.0f64, 70.0, 100.0, 170.0, 250.0] {
+        let l = r.ln();
+        let q = |c: &[f64]| c[0] + l * (c[1] + l * c[2]);
+        assert!(
+            (q(&params.mean[0]) - q(&mean)).abs() < 1e-9,
+            "mean at {r} m: {} vs {}",
+            q(&params.mean[0]),
+            q(&mean)
+        );
+        assert!(
+            (q(&params.log_scale[0]) - q(&log_scale)).abs() < 1e-6,
+            "log spread at {r} m: {} vs {}",
+            q(&params.log_scale[0]),
+            q(&log_scale)
+        );
+    }
+    let values: Vec<f64> = features.iter().map(|f| f[0]).collect();
+    let ours = steerfeel_style::eta_squared(&values, &styles);
+    let theirs = reference["eta_squared"].as_f64().expect("eta^2");
+    println!("eta^2 ours {ours}, scipy {theirs}");
+    assert!((ours - theirs).abs() < 1e-12, "{ours} vs {theirs}");
+}
