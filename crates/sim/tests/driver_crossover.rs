@@ -70,17 +70,19 @@ fn check_with(driver: PathFollowerConfig) {
     );
 }
 
-// Bar missed (issue 9): crossover 1.2-2.2 rad/s, effective delay 0.49-1.11 s, phase margin
-// 12-28 deg (docs/driver.md). Run with `--ignored`; not loosened.
+// Bar missed (issue 9): on the realistic plant crossover 0.94-2.44 rad/s, effective delay
+// 0.33-3.09 s (the normal driver at 100 km/h has a negative phase margin); on the ideal plant
+// 1.2-2.2 rad/s and 0.49-1.11 s (docs/driver.md). Run with `--ignored`; not loosened.
 #[test]
-#[ignore = "issue 9 bar missed: impedance arm w_c 1.2-2.2 rad/s, tau_e 0.49-1.11 s (docs/driver.md)"]
+#[ignore = "issue 9 bar missed: impedance arm w_c 0.94-2.44 rad/s, tau_e 0.33-3.09 s on the realistic plant (docs/driver.md)"]
 fn impedance_arm_driver_matches_the_crossover_model() {
     check(ArmModel::Impedance);
 }
 
-// Bar missed (issue 9): crossover 1.9-3.1 rad/s, effective delay 0.27-0.64 s (docs/driver.md).
+// Bar missed (issue 9): on the realistic plant crossover 1.89-3.09 rad/s, effective delay
+// 0.30-0.64 s; on the ideal plant 1.87-3.11 rad/s and 0.27-0.64 s (docs/driver.md).
 #[test]
-#[ignore = "issue 9 bar missed: servo arm tau_e 0.27-0.64 s, w_c 1.87-3.11 rad/s (docs/driver.md)"]
+#[ignore = "issue 9 bar missed: servo arm w_c 1.89-3.09 rad/s, tau_e 0.30-0.64 s on the realistic plant (docs/driver.md)"]
 fn servo_arm_driver_matches_the_crossover_model() {
     check(ArmModel::Servo);
 }
@@ -102,9 +104,11 @@ fn servo_arm_driver_with_lead_matches_the_crossover_model() {
     });
 }
 
-// Bar missed with the lead as well: w_c 1.28-2.44 rad/s, tau_e 0.37-0.75 s (docs/driver.md).
+// Bar missed with the lead as well: on the realistic plant w_c 0.80-2.17 rad/s, tau_e
+// 0.48-2.33 s, with negative phase margins at 60 km/h for the normal and aggressive drivers; on
+// the ideal plant 1.28-2.44 rad/s and 0.37-0.75 s (docs/driver.md).
 #[test]
-#[ignore = "issue 9 bar missed: impedance arm with lead w_c 1.28-2.44 rad/s, tau_e 0.37-0.75 s"]
+#[ignore = "issue 9 bar missed: impedance arm with lead w_c 0.80-2.17 rad/s, tau_e 0.48-2.33 s on the realistic plant"]
 fn impedance_arm_driver_with_lead_matches_the_crossover_model() {
     check_with(PathFollowerConfig {
         arm: ArmModel::Impedance,
