@@ -18,6 +18,8 @@ use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
 use steerfeel_sim::trace::Sample;
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
+mod snow_settling;
+
 const STYLES: [Style; 3] = [Style::Normal, Style::Aggressive, Style::Conservative];
 
 /// The baseline controller with its whole assist scaled: below 1 a heavier steering feel,
@@ -140,34 +142,10 @@ fn dlc_does_not_depend_on_the_steering_torque_level() {
     assert!(peaks[0] > 2.0 * peaks[1], "peak torques {peaks:?}");
 }
 
-/// On snow (mu 0.3) at 60 km/h the lane change is beyond the tires: cones may fall, but the
-/// car must not spin and the driver must settle on the straight run-out.
+/// The snow lane change at 60 km/h with the servo arm (`snow_settling` holds the bars).
 fn dlc_on_snow(style: Style) {
     let r = run(ScenarioKind::Dlc, style, 0.3, Some(60.0 / 3.6));
-    let t = &r.trace;
-    let max_abs = |f: fn(&Sample) -> f64| t.iter().fold(0.0f64, |m, s| m.max(f(s).abs()));
-    // On mu 0.3 the tyres give at most 2.9 m/s^2: a yaw rate above a_max / v = 0.18 rad/s
-    // by more than the transient overshoot means the car is spinning.
-    let yaw = max_abs(|s| s.yaw_rate_radps);
-    assert!(yaw < 0.35, "{style:?}: yaw rate {yaw}");
-    let sw = max_abs(|s| s.steering_wheel_angle_rad).to_degrees();
-    assert!(sw < 120.0, "{style:?}: steering-wheel angle {sw} deg");
-    // The last 2 s (straight run-out): no oscillation left, heading back along the road.
-    let tail = &t[t.len() - 200..];
-    let yaw_tail = tail
-        .iter()
-        .fold(0.0f64, |m, s| m.max(s.yaw_rate_radps.abs()));
-    let sw_tail = tail
-        .iter()
-        .fold(0.0f64, |m, s| m.max(s.steering_wheel_angle_rad.abs()))
-        .to_degrees();
-    assert!(yaw_tail < 0.05, "{style:?}: yaw rate at the end {yaw_tail}");
-    assert!(
-        sw_tail < 10.0,
-        "{style:?}: steering at the end {sw_tail} deg"
-    );
-    let heading = tail.last().unwrap().yaw_rad.abs();
-    assert!(heading < 0.05, "{style:?}: heading at the end {heading}");
+    snow_settling::assert_bounded_and_settles(&r.trace, &format!("{style:?}"));
 }
 
 #[test]

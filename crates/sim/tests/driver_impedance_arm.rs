@@ -1,6 +1,8 @@
 //! The torque-aware (impedance-arm) driver in the real closed loop: its torque and its path
 //! depend on the assist it gets, and it stays stable on snow (issue 9, "Driver").
 
+mod snow_settling;
+
 use steerfeel_core::Style;
 use steerfeel_sim::controller::{BaselineController, EcuOutput, EcuSensors, EpsController};
 use steerfeel_sim::driver::{ArmModel, StyleParams};
@@ -97,32 +99,11 @@ fn halving_the_assist_moves_the_impedance_drivers_path() {
     assert!(dy > 0.1, "path moved only {dy} m");
 }
 
-/// The bars of `driver_closed_loop::dlc_on_snow_stays_bounded_and_settles`, with the impedance
-/// arm.
+/// The snow lane change with the impedance arm (`snow_settling` holds the bars, shared with
+/// `driver_closed_loop`).
 fn impedance_driver_on_snow(style: Style) {
     let r = dlc(ArmModel::Impedance, style, 0.3, 1.0);
-    let t = &r.trace;
-    let max_abs = |f: fn(&Sample) -> f64| t.iter().fold(0.0f64, |m, s| m.max(f(s).abs()));
-    let yaw = max_abs(|s| s.yaw_rate_radps);
-    let sw = max_abs(|s| s.steering_wheel_angle_rad).to_degrees();
-    let tail = &t[t.len() - 200..];
-    let yaw_tail = tail
-        .iter()
-        .fold(0.0f64, |m, s| m.max(s.yaw_rate_radps.abs()));
-    let sw_tail = tail
-        .iter()
-        .fold(0.0f64, |m, s| m.max(s.steering_wheel_angle_rad.abs()))
-        .to_degrees();
-    let heading = tail.last().unwrap().yaw_rad.abs();
-    eprintln!("{style:?}: yaw {yaw:.3}, sw {sw:.1} deg, tail yaw {yaw_tail:.3}, tail sw {sw_tail:.2} deg, heading {heading:.3}");
-    assert!(yaw < 0.35, "{style:?}: yaw rate {yaw}");
-    assert!(sw < 120.0, "{style:?}: steering-wheel angle {sw} deg");
-    assert!(yaw_tail < 0.05, "{style:?}: yaw rate at the end {yaw_tail}");
-    assert!(
-        sw_tail < 10.0,
-        "{style:?}: steering at the end {sw_tail} deg"
-    );
-    assert!(heading < 0.05, "{style:?}: heading at the end {heading}");
+    snow_settling::assert_bounded_and_settles(&r.trace, &format!("{style:?}"));
 }
 
 #[test]

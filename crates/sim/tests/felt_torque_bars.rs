@@ -72,11 +72,7 @@ fn personalized(plant: &PlantConfig, style: Style, tracker: Tracker) -> Box<dyn 
 }
 
 /// Every style against the baseline in the same conditions; the runs that miss a bar.
-fn misses(kind: ScenarioKind, speeds: &[Option<f64>]) -> Vec<String> {
-    misses_with(kind, speeds, Tracker::Pid)
-}
-
-fn misses_with(kind: ScenarioKind, speeds: &[Option<f64>], tracker: Tracker) -> Vec<String> {
+fn misses(kind: ScenarioKind, speeds: &[Option<f64>], tracker: Tracker) -> Vec<String> {
     let plant = PlantConfig {
         vehicle: VehicleParams::paper(),
         eps: EpsParams::default(),
@@ -109,19 +105,20 @@ fn on_center_has_no_limit_cycle_for_any_style_road_or_speed() {
     let failures = misses(
         ScenarioKind::OnCenter,
         &[None, Some(60.0 / 3.6), Some(130.0 / 3.6)],
+        Tracker::Pid,
     );
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
 #[test]
 fn lane_change_has_no_limit_cycle_for_any_style_or_road() {
-    let failures = misses(ScenarioKind::Dlc, &[None]);
+    let failures = misses(ScenarioKind::Dlc, &[None], Tracker::Pid);
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
 #[test]
 fn with_the_mpc_tracker_on_center_has_no_limit_cycle_either() {
-    let failures = misses_with(
+    let failures = misses(
         ScenarioKind::OnCenter,
         &[None, Some(60.0 / 3.6), Some(130.0 / 3.6)],
         Tracker::Mpc,
@@ -135,6 +132,6 @@ fn with_the_mpc_tracker_on_center_has_no_limit_cycle_either() {
 #[test]
 #[ignore = "issue 10 bar missed: MPC lane change, conservative, snow: ripple 0.1298 vs bar 0.1288 Nm"]
 fn with_the_mpc_tracker_the_lane_change_has_no_limit_cycle_either() {
-    let failures = misses_with(ScenarioKind::Dlc, &[None], Tracker::Mpc);
+    let failures = misses(ScenarioKind::Dlc, &[None], Tracker::Mpc);
     assert!(failures.is_empty(), "{failures:#?}");
 }
