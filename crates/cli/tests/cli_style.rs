@@ -274,6 +274,21 @@ fn bad_logs_and_models(d: &Path, model: &Path, good_log: &Path) {
     std::fs::write(&p, shape.to_string()).unwrap();
     let o = recognize(&p, &["--log", s(good_log)]);
     fails_with(&o, &["shape.json", "network.hidden_bias", "10"]);
+    // A curve-feature model (the default) without its normalization, or with a row of the
+    // wrong length in it.
+    assert_eq!(m["features"], "curve");
+    let mut bare = m.clone();
+    bare.as_object_mut().unwrap().remove("normalization");
+    let p = d.join("bare.json");
+    std::fs::write(&p, bare.to_string()).unwrap();
+    let o = recognize(&p, &["--log", s(good_log)]);
+    fails_with(&o, &["bare.json", "normalization", "missing"]);
+    let mut short = m.clone();
+    short["normalization"]["mean"][3] = serde_json::json!([0.0, 1.0]);
+    let p = d.join("short-norm.json");
+    std::fs::write(&p, short.to_string()).unwrap();
+    let o = recognize(&p, &["--log", s(good_log)]);
+    fails_with(&o, &["short-norm.json", "normalization.mean"]);
 
     // Training from a population with a broken log writes nothing.
     let pop = d.join("badpop");
