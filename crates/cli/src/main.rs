@@ -35,6 +35,8 @@ enum Command {
     Recognize(cmd::recognize::RecognizeArgs),
     /// Position-loop gains and margins over 0-140 km/h, beside Table 2.
     Tune(cmd::tune::TuneArgs),
+    /// Stability margins of the EPS loop measured by sine injection in the closed loop.
+    Margins(cmd::margins::MarginsArgs),
     /// Export the controller for other toolchains: an FMI 2.0 Co-Simulation FMU.
     #[command(subcommand)]
     Export(cmd::export::ExportCommand),
@@ -51,6 +53,7 @@ fn main() -> ExitCode {
         Command::Train(a) => cmd::train::run(&a),
         Command::Recognize(a) => cmd::recognize::run(&a),
         Command::Tune(a) => cmd::tune::run(&a),
+        Command::Margins(a) => cmd::margins::run(&a),
         Command::Export(c) => cmd::export::run(c),
     };
     match result {

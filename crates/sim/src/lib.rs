@@ -9,6 +9,7 @@ pub mod driver;
 pub mod eps;
 pub mod fidelity;
 pub mod identification;
+pub mod loop_margins;
 pub mod margin_sweep;
 pub mod metrics;
 pub mod plant;

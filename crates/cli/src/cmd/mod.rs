@@ -3,6 +3,7 @@
 pub mod compare;
 pub mod demo;
 pub mod export;
+pub mod margins;
 pub mod population;
 pub mod recognize;
 pub mod simulate;

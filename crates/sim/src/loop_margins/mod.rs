@@ -1,0 +1,273 @@
+//! Stability margins of the EPS loop measured in the closed loop by sine injection (issue 10,
+//! items 2 and 5): the loop is broken at the assist-torque command, a sine `d` is added there,
+//! and with `y` the controller's command and `u = y + d` what the plant receives, the loop
+//! transfer at the sine's frequency is `L(jw) = -Y(jw) / U(jw)` (Fourier coefficients over whole
+//! cycles). This is the real loop: the nonlinear controller on the measured, noisy, late sensors,
+//! the realistic plant (stick-slip column, tire lag) and whatever holds the wheel
+//! ([`HandCondition`]), at a held speed on a straight road. Nothing comes from a model of the
+//! controller or of the plant. [`stability_margins`] reads gain, phase and modulus margins off the
+//! measured points.
+//!
+//! The sines are stepped, one frequency at a time, in one continuous run: at each frequency the
+//! first cycles (at least `settle_cycles` and `settle_min_s`) are discarded, then
+//! `measure_cycles` (and at least `measure_min_s`) are measured, the frequency rounded so that
+//! they span a whole number of 1 ms steps.
+
+mod hands;
+mod injected;
+mod margins;
+
+pub use hands::{HandCondition, HandHold};
+pub use margins::{stability_margins, StabilityMargins};
+
+use crate::closed_loop::{ClosedLoop, SpeedControl, STEP_S};
+use crate::controller::EpsController;
+use crate::driver::StyleParams;
+use crate::identification::fourier_coefficient;
+use crate::plant::{Plant, PlantConfig};
+use crate::sensors::{SensorConfig, SensorConfigError, SensorModel};
+use injected::{Injected, Segment};
+use serde::Serialize;
+
+/// Required gain margin (issue 10, item 5), dB.
+pub const MIN_GAIN_MARGIN_DB: f64 = 6.0;
+/// Required phase margin (issue 10, item 5), deg.
+pub const MIN_PHASE_MARGIN_DEG: f64 = 45.0;
+
+/// Injected amplitude over the column's breakaway friction. The column sticks under a smaller
+/// torque (the stick-slip plant), and a stuck column returns nothing: `L = 0`, which says nothing
+/// of the loop's stability once it moves. Three times breakaway keeps it sliding through most of
+/// each cycle, so the measurement is the loop's describing function in motion.
+pub const AMPLITUDE_PER_BREAKAWAY: f64 = 3.0;
+
+/// Frequencies per octave of the standard grid: 9 % apart, so a lightly damped mode (the
+/// steering wheel on the torsion bar, hands off, near 9.5 Hz) is not stepped over.
+pub const POINTS_PER_OCTAVE: u32 = 8;
+
+/// What to measure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoopMarginSpec {
+    /// The plant as it is (with any variation applied); the controller keeps its own calibration.
+    pub plant: PlantConfig,
+    /// What the ECU measures.
+    pub sensors: SensorConfig,
+    /// What holds the wheel.
+    pub hands: HandCondition,
+    /// The human grips' arm stiffness comes from this style's parameters.
+    pub hand_style: StyleParams,
+    /// Held speed.
+    pub speed_mps: f64,
+    /// Angle at which the wheel is held, rad.
+    pub hold_angle_rad: f64,
+    /// Injected frequencies, increasing, Hz (each is rounded to whole steps per measurement).
+    pub frequencies_hz: Vec<f64>,
+    /// Amplitude of the injected sine at the assist command, Nm.
+    pub amplitude_nm: f64,
+    /// Run-in before the first sine.
+    pub run_in_s: f64,
+    /// Cycles discarded at each frequency.
+    pub settle_cycles: f64,
+    /// Time discarded at each frequency, at least.
+    pub settle_min_s: f64,
+    /// Cycles measured at each frequency.
+    pub measure_cycles: f64,
+    /// Time measured at each frequency, at least.
+    pub measure_min_s: f64,
+    /// Seed of the sensor noise.
+    pub seed: u64,
+}
+
+impl LoopMarginSpec {
+    /// The standard measurement: 0.3-80 Hz at [`POINTS_PER_OCTAVE`] points per octave; an amplitude of three
+    /// times the column's breakaway friction ([`AMPLITUDE_PER_BREAKAWAY`]); 2 s of run-in; at
+    /// each frequency 2 cycles (at least 0.3 s) discarded and 4 cycles (at least 1 s) measured;
+    /// on center; the default sensors.
+    pub fn standard(
+        plant: PlantConfig,
+        hands: HandCondition,
+        hand_style: StyleParams,
+        speed_mps: f64,
+    ) -> Self {
+        let amplitude_nm = AMPLITUDE_PER_BREAKAWAY * plant.eps.friction.breakaway_nm.max(0.1);
+        LoopMarginSpec {
+            plant,
+            sensors: SensorConfig::default(),
+            hands,
+            hand_style,
+            speed_mps,
+            hold_angle_rad: 0.0,
+            frequencies_hz: log_grid(0.3, 80.0, POINTS_PER_OCTAVE),
+            amplitude_nm,
+            run_in_s: 2.0,
+            settle_cycles: 2.0,
+            settle_min_s: 0.3,
+            measure_cycles: 4.0,
+            measure_min_s: 1.0,
+            seed: 1,
+        }
+    }
+}
+
+/// `per_octave` points per octave from `from_hz` up to at most `to_hz`.
+pub fn log_grid(from_hz: f64, to_hz: f64, per_octave: u32) -> Vec<f64> {
+    let n = ((to_hz / from_hz).log2() * f64::from(per_octave)).floor() as i32;
+    (0..=n.max(0))
+        .map(|i| from_hz * 2f64.powf(f64::from(i) / f64::from(per_octave)))
+        .collect()
+}
+
+/// The measured loop.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoopMarginMeasurement {
+    /// Frequencies measured (after rounding), Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// `L(jw) = -Y / U` at each, as `(re, im)`.
+    pub response: Vec<(f64, f64)>,
+    /// Margins read off `response`.
+    pub margins: StabilityMargins,
+    /// Largest |steering-wheel angle - hold angle| during the run, rad (the run stayed small).
+    pub max_angle_deviation_rad: f64,
+}
+
+/// Why a measurement could not be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LoopMarginError {
+    /// The sensor configuration is invalid.
+    #[error("sensors: {0}")]
+    Sensors(#[from] SensorConfigError),
+    /// A parameter of the measurement is out of range.
+    #[error("{field} must be {requirement}, got {value}")]
+    Spec {
+        /// Which field.
+        field: &'static str,
+        /// What it must be.
+        requirement: &'static str,
+        /// What it was.
+        value: f64,
+    },
+    /// The loop produced a non-finite command (it went unstable or the controller failed).
+    #[error("non-finite assist command at {frequency_hz} Hz")]
+    NonFinite {
+        /// The frequency being measured.
+        frequency_hz: f64,
+    },
+}
+
+fn check(spec: &LoopMarginSpec) -> Result<(), LoopMarginError> {
+    let positive = |field, value: f64| {
+        if value.is_finite() && value > 0.0 {
+            Ok(())
+        } else {
+            Err(LoopMarginError::Spec {
+                field,
+                requirement: "finite and positive",
+                value,
+            })
+        }
+    };
+    positive("amplitude_nm", spec.amplitude_nm)?;
+    positive("measure_cycles", spec.measure_cycles)?;
+    if !(spec.speed_mps.is_finite() && spec.speed_mps >= 0.0) {
+        return Err(LoopMarginError::Spec {
+            field: "speed_mps",
+            requirement: "finite and not negative",
+            value: spec.speed_mps,
+        });
+    }
+    let nyquist_hz = 0.5 / STEP_S;
+    for &f in &spec.frequencies_hz {
+        if !(f.is_finite() && f > 0.0 && f < nyquist_hz) {
+            return Err(LoopMarginError::Spec {
+                field: "frequencies_hz",
+                requirement: "in (0, 500) Hz",
+                value: f,
+            });
+        }
+    }
+    for (field, v) in [
+        ("run_in_s", spec.run_in_s),
+        ("settle_cycles", spec.settle_cycles),
+        ("settle_min_s", spec.settle_min_s),
+        ("measure_min_s", spec.measure_min_s),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(LoopMarginError::Spec {
+                field,
+                requirement: "finite and not negative",
+                value: v,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Runs `spec` with `controller` and reads the margins.
+pub fn measure_loop_margins(
+    spec: &LoopMarginSpec,
+    controller: &mut dyn EpsController,
+) -> Result<LoopMarginMeasurement, LoopMarginError> {
+    check(spec)?;
+    let steps = |s: f64| (s / STEP_S).round() as u64;
+    // The schedule: run-in, then each frequency's settling and measured cycles.
+    let mut segments = Vec::with_capacity(spec.frequencies_hz.len());
+    let mut at = steps(spec.run_in_s);
+    for &f_nominal in &spec.frequencies_hz {
+        let cycles = spec
+            .measure_cycles
+            .max((spec.measure_min_s * f_nominal).ceil());
+        let measure_steps = steps(cycles / f_nominal).max(1);
+        // Whole cycles over whole steps.
+        let f = cycles / (measure_steps as f64 * STEP_S);
+        let settle_steps = steps((spec.settle_cycles / f).max(spec.settle_min_s));
+        segments.push(Segment {
+            frequency_hz: f,
+            start_step: at,
+            record_from_step: at + settle_steps,
+            record_steps: measure_steps as usize,
+        });
+        at += settle_steps + measure_steps;
+    }
+    let total_steps = at;
+    let sensors = SensorModel::new(spec.sensors, spec.seed)?;
+    let plant = Plant::new(spec.plant.clone(), spec.speed_mps, spec.hold_angle_rad);
+    let mut driver = spec.hands.driver(spec.hold_angle_rad, &spec.hand_style);
+    let mut injected = Injected::new(controller, spec.amplitude_nm, segments.clone());
+    let speed = SpeedControl::Cruise {
+        speed_mps: spec.speed_mps,
+    };
+    let mut max_dev = 0.0f64;
+    {
+        let mut lp = ClosedLoop::with_sensors(plant, &mut injected, driver.as_mut(), sensors);
+        for _ in 0..total_steps {
+            let row = lp.step(speed);
+            max_dev = max_dev.max((row.steering_wheel_angle_rad - spec.hold_angle_rad).abs());
+        }
+    }
+    let mut frequencies_hz = Vec::with_capacity(segments.len());
+    let mut response = Vec::with_capacity(segments.len());
+    for (s, r) in segments.iter().zip(&injected.records) {
+        if r.command_nm
+            .iter()
+            .chain(&r.applied_nm)
+            .any(|v| !v.is_finite())
+        {
+            return Err(LoopMarginError::NonFinite {
+                frequency_hz: s.frequency_hz,
+            });
+        }
+        let w = std::f64::consts::TAU * s.frequency_hz;
+        let (yr, yi) = fourier_coefficient(&r.command_nm, STEP_S, w);
+        let (ur, ui) = fourier_coefficient(&r.applied_nm, STEP_S, w);
+        let d = ur * ur + ui * ui;
+        // L = -Y / U
+        response.push((-(yr * ur + yi * ui) / d, -(yi * ur - yr * ui) / d));
+        frequencies_hz.push(s.frequency_hz);
+    }
+    let margins = stability_margins(&frequencies_hz, &response);
+    Ok(LoopMarginMeasurement {
+        frequencies_hz,
+        response,
+        margins,
+        max_angle_deviation_rad: max_dev,
+    })
+}

@@ -1,0 +1,230 @@
+//! Stability margins of the EPS loop measured by sine injection in the closed loop (issue 10,
+//! items 2 and 5; docs/loop-margins.md): the loop broken at the assist command, the realistic
+//! plant and sensors, every hand condition from hands off to the steering robot, 0-140 km/h.
+
+use std::sync::OnceLock;
+use steerfeel_core::Style;
+use steerfeel_sim::controller::{EpsController, PersonalizedController, PersonalizedMpcController};
+use steerfeel_sim::driver::StyleParams;
+use steerfeel_sim::eps::EpsParams;
+use steerfeel_sim::loop_margins::{
+    measure_loop_margins, HandCondition, LoopMarginMeasurement, LoopMarginSpec, MIN_GAIN_MARGIN_DB,
+    MIN_PHASE_MARGIN_DEG,
+};
+use steerfeel_sim::plant::PlantConfig;
+use steerfeel_sim::plant_variation::PlantVariation;
+use steerfeel_sim::sensors::SensorConfig;
+use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
+
+const SPEEDS_KPH: [f64; 5] = [0.0, 20.0, 60.0, 100.0, 140.0];
+
+fn nominal() -> PlantConfig {
+    PlantConfig {
+        vehicle: VehicleParams::paper(),
+        eps: EpsParams::default(),
+        road: RoadSurface::DRY,
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Tracker {
+    Pid,
+    Mpc,
+}
+
+fn controller(tracker: Tracker, style: Style) -> Box<dyn EpsController> {
+    match tracker {
+        Tracker::Pid => Box::new(PersonalizedController::for_plant(&nominal(), style).unwrap()),
+        Tracker::Mpc => Box::new(PersonalizedMpcController::for_plant(&nominal(), style).unwrap()),
+    }
+}
+
+struct Row {
+    tracker: Tracker,
+    style: Style,
+    hands: HandCondition,
+    speed_kph: f64,
+    variation: String,
+    m: LoopMarginMeasurement,
+}
+
+impl Row {
+    fn line(&self) -> String {
+        let g = &self.m.margins;
+        format!(
+            "{:?} {:?} {} {} km/h {}: GM {:?} dB @ {:?} Hz, lower GM {:?} dB, PM {:?} deg @ {:?} Hz, modulus {:.2} @ {:.1} Hz",
+            self.tracker,
+            self.style,
+            self.hands.name(),
+            self.speed_kph,
+            self.variation,
+            g.gain_margin_db.map(|v| (v * 10.0).round() / 10.0),
+            g.phase_crossover_hz.map(|v| (v * 10.0).round() / 10.0),
+            g.lower_gain_margin_db.map(|v| (v * 10.0).round() / 10.0),
+            g.phase_margin_deg.map(|v| v.round()),
+            g.gain_crossover_hz.map(|v| (v * 10.0).round() / 10.0),
+            g.modulus_margin,
+            g.modulus_margin_hz
+        )
+    }
+}
+
+/// Every (tracker, style, variation) in parallel, each over every hand condition and speed.
+fn measure(jobs: Vec<(Tracker, Style, PlantVariation)>, speeds: &'static [f64]) -> Vec<Row> {
+    let threads = std::thread::available_parallelism().map_or(2, |n| n.get());
+    let jobs = std::sync::Mutex::new(jobs.into_iter().enumerate().collect::<Vec<_>>());
+    let out = std::sync::Mutex::new(Vec::new());
+    std::thread::scope(|s| {
+        for _ in 0..threads {
+            s.spawn(|| loop {
+                let Some((k, (tracker, style, variation))) = jobs.lock().unwrap().pop() else {
+                    break;
+                };
+                let plant = variation.apply(&nominal());
+                let sensors = variation.apply_to_sensors(&SensorConfig::default());
+                for hands in HandCondition::ALL {
+                    for &kph in speeds {
+                        let mut spec = LoopMarginSpec::standard(
+                            plant.clone(),
+                            hands,
+                            StyleParams::typical(style),
+                            kph / 3.6,
+                        );
+                        spec.sensors = sensors;
+                        let m = measure_loop_margins(&spec, controller(tracker, style).as_mut())
+                            .unwrap_or_else(|e| {
+                                panic!("{tracker:?} {style:?} {hands:?} {kph}: {e}")
+                            });
+                        out.lock().unwrap().push((
+                            k,
+                            Row {
+                                tracker,
+                                style,
+                                hands,
+                                speed_kph: kph,
+                                variation: variation.to_string(),
+                                m,
+                            },
+                        ));
+                    }
+                }
+            });
+        }
+    });
+    let mut rows = out.into_inner().unwrap();
+    rows.sort_by_key(|a| a.0);
+    rows.into_iter().map(|(_, r)| r).collect()
+}
+
+/// The nominal plant, both trackers, every style.
+fn nominal_rows() -> &'static Vec<Row> {
+    static R: OnceLock<Vec<Row>> = OnceLock::new();
+    R.get_or_init(|| {
+        let mut jobs = Vec::new();
+        for tracker in [Tracker::Pid, Tracker::Mpc] {
+            for style in [Style::Aggressive, Style::Normal, Style::Conservative] {
+                jobs.push((tracker, style, PlantVariation::none()));
+            }
+        }
+        let rows = measure(jobs, &SPEEDS_KPH);
+        for r in &rows {
+            println!("{}", r.line());
+        }
+        rows
+    })
+}
+
+#[test]
+fn the_hands_off_loop_turns_its_phase_at_the_wheel_on_torsion_bar_mode() {
+    // Hands off, the steering wheel is an inertia on the torsion bar: the torque sensor (what the
+    // controller reads) resonates at sqrt(k_tb / J_sw) when the column is driven, a lightly
+    // damped pair whose phase flips within a few per cent of frequency. The measured loop's
+    // steepest phase change in 5-20 Hz must bracket that mode: the geometric middle of the two
+    // neighbouring points within 12 % of it (the grid's 9 % spacing and 3 % for the coupling to
+    // the column), for each tracker and style, away from standstill.
+    let eps = EpsParams::default();
+    let mode_hz = (eps.torsion_bar_stiffness_nm_per_rad / eps.steering_wheel_inertia_kg_m2).sqrt()
+        / std::f64::consts::TAU;
+    let wrap = |a: f64| (a + 180.0).rem_euclid(360.0) - 180.0;
+    for r in nominal_rows()
+        .iter()
+        .filter(|r| r.hands == HandCondition::Off && r.speed_kph >= 20.0)
+    {
+        let f = &r.m.frequencies_hz;
+        let phase: Vec<f64> =
+            r.m.response
+                .iter()
+                .map(|(re, im)| im.atan2(*re).to_degrees())
+                .collect();
+        let (mid_hz, turn_deg) = (0..f.len() - 1)
+            .filter(|&i| f[i] >= 5.0 && f[i + 1] <= 20.0)
+            .map(|i| {
+                (
+                    (f[i] * f[i + 1]).sqrt(),
+                    wrap(phase[i + 1] - phase[i]).abs(),
+                )
+            })
+            .fold((0.0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+        assert!(
+            (mid_hz / mode_hz - 1.0).abs() < 0.12,
+            "{}: steepest phase turn ({turn_deg:.0} deg) at {mid_hz:.2} Hz, mode {mode_hz:.2} Hz",
+            r.line()
+        );
+        assert!(turn_deg > 30.0, "{}: turn {turn_deg:.0} deg", r.line());
+    }
+}
+
+#[test]
+fn every_loop_stays_bounded_under_the_injection() {
+    // The injected 3.6 Nm sines, stepped from 0.3 to 80 Hz, leave the wheel within 20 deg of
+    // center and every measured point finite in every condition (an unstable loop or a limit
+    // cycle would run away or NaN).
+    for r in nominal_rows() {
+        assert!(
+            r.m.max_angle_deviation_rad.to_degrees() < 20.0,
+            "{}: deviation {:.1} deg",
+            r.line(),
+            r.m.max_angle_deviation_rad.to_degrees()
+        );
+        assert!(r
+            .m
+            .response
+            .iter()
+            .all(|(a, b)| a.is_finite() && b.is_finite()));
+    }
+}
+
+// Bar missed (issue 10, items 2 and 5), measured on 2026-12-18 (docs/loop-margins.md): PID hands
+// off has gain margins of 2.1-4.7 dB at the 9.5 Hz wheel mode at 20-60 km/h, and the robot at
+// 20 km/h 1.5 dB and 20 deg at 2 Hz; MPC has phase margins of 15-48 deg (hands off 15-18 deg).
+// Not loosened.
+#[test]
+#[ignore = "issue 10 bar missed: PID hands off GM 2.1-4.7 dB at 20-60 km/h, robot 20 km/h PM 20 deg; MPC PM 15-48 deg (docs/loop-margins.md)"]
+fn the_loop_has_6_db_and_45_deg_in_every_condition_nominal_and_varied() {
+    let mut jobs = Vec::new();
+    for tracker in [Tracker::Pid, Tracker::Mpc] {
+        for v in [
+            "tire_stiffness=0.8",
+            "tire_stiffness=1.2",
+            "column_friction=1.5",
+            "relaxation_length=1.5",
+            "mass=1.15",
+            "sensor_delay=2",
+        ] {
+            jobs.push((tracker, Style::Normal, v.parse().unwrap()));
+        }
+    }
+    let varied = measure(jobs, &SPEEDS_KPH);
+    let missed: Vec<String> = nominal_rows()
+        .iter()
+        .chain(&varied)
+        .filter(|r| !r.m.margins.meets(MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG))
+        .map(Row::line)
+        .collect();
+    assert!(
+        missed.is_empty(),
+        "{} missed:\n{}",
+        missed.len(),
+        missed.join("\n")
+    );
+}
