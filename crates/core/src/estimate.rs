@@ -191,8 +191,8 @@ mod tests {
             DT,
         );
         assert_eq!(e.lateral_accel_mps2, 1.7);
-        // One step of the 1 ms low-pass: 1 - e^-1 of the 1 Nm step.
-        let expect = 1.0 + (1.0 - (-1.0f64).exp());
+        // One step of the low-pass: 1 - e^(-dt / tau) of the 1 Nm step.
+        let expect = 1.0 + (1.0 - (-DT / cal.torque_filter_s).exp());
         assert!((e.torque_nm - expect).abs() < 1e-12, "{}", e.torque_nm);
     }
 }

@@ -135,42 +135,44 @@ fn nominal_rows() -> &'static Vec<Row> {
 }
 
 #[test]
-fn the_hands_off_loop_turns_its_phase_at_the_wheel_on_torsion_bar_mode() {
-    // Hands off, the steering wheel is an inertia on the torsion bar: the torque sensor (what the
-    // controller reads) resonates at sqrt(k_tb / J_sw) when the column is driven, a lightly
-    // damped pair whose phase flips within a few per cent of frequency. The measured loop's
-    // steepest phase change in 5-20 Hz must bracket that mode: the geometric middle of the two
-    // neighbouring points within 12 % of it (the grid's 9 % spacing and 3 % for the coupling to
-    // the column), for each tracker and style, away from standstill.
+fn hands_off_the_torque_sensor_resonates_at_the_wheel_on_torsion_bar_mode() {
+    // Hands off, the steering wheel is an inertia on the torsion bar, driven through it by the
+    // column: the torque sensor's response to the assist, `T / U` (the plant's own, whatever the
+    // controller), peaks at sqrt(k_tb / J_sw), raised by a few per cent by the column's finite
+    // inertia. The measured peak in 5-20 Hz must lie within 12 % of it (the grid's 9 % spacing
+    // and up to 5 % for the column), for each tracker and style, away from standstill.
     let eps = EpsParams::default();
     let mode_hz = (eps.torsion_bar_stiffness_nm_per_rad / eps.steering_wheel_inertia_kg_m2).sqrt()
         / std::f64::consts::TAU;
-    let wrap = |a: f64| (a + 180.0).rem_euclid(360.0) - 180.0;
     for r in nominal_rows()
         .iter()
         .filter(|r| r.hands == HandCondition::Off && r.speed_kph >= 20.0)
     {
-        let f = &r.m.frequencies_hz;
-        let phase: Vec<f64> =
-            r.m.response
+        let (peak_hz, peak) =
+            r.m.frequencies_hz
                 .iter()
-                .map(|(re, im)| im.atan2(*re).to_degrees())
-                .collect();
-        let (mid_hz, turn_deg) = (0..f.len() - 1)
-            .filter(|&i| f[i] >= 5.0 && f[i + 1] <= 20.0)
-            .map(|i| {
-                (
-                    (f[i] * f[i + 1]).sqrt(),
-                    wrap(phase[i + 1] - phase[i]).abs(),
-                )
-            })
-            .fold((0.0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+                .zip(&r.m.torsion_bar_response)
+                .filter(|(f, _)| (5.0..=20.0).contains(*f))
+                .map(|(f, (re, im))| (*f, re.hypot(*im)))
+                .fold((0.0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
         assert!(
-            (mid_hz / mode_hz - 1.0).abs() < 0.12,
-            "{}: steepest phase turn ({turn_deg:.0} deg) at {mid_hz:.2} Hz, mode {mode_hz:.2} Hz",
+            (peak_hz / mode_hz - 1.0).abs() < 0.12,
+            "{}: |T/U| peaks at {peak_hz:.2} Hz ({peak:.2}), mode {mode_hz:.2} Hz",
             r.line()
         );
-        assert!(turn_deg > 30.0, "{}: turn {turn_deg:.0} deg", r.line());
+        // A resonance, not a plateau: the peak stands well above the response an octave away.
+        let off_peak =
+            r.m.frequencies_hz
+                .iter()
+                .zip(&r.m.torsion_bar_response)
+                .filter(|(f, _)| (**f - peak_hz / 2.0).abs() < 0.1 * peak_hz)
+                .map(|(_, (re, im))| re.hypot(*im))
+                .fold(0.0, f64::max);
+        assert!(
+            peak > 2.0 * off_peak,
+            "{}: peak {peak:.2}, an octave below {off_peak:.2}",
+            r.line()
+        );
     }
 }
 

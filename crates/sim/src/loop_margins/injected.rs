@@ -20,6 +20,8 @@ pub(super) struct Record {
     pub(super) command_nm: Vec<f64>,
     /// What the plant received, `u = y + d`.
     pub(super) applied_nm: Vec<f64>,
+    /// The torsion-bar torque the controller read (the ECU's torque sensor).
+    pub(super) torsion_bar_nm: Vec<f64>,
 }
 
 /// Wraps a controller: the plant receives `u = y + d`, with `y` the controller's command and
@@ -45,6 +47,7 @@ impl<'a> Injected<'a> {
             .map(|s| Record {
                 command_nm: Vec::with_capacity(s.record_steps),
                 applied_nm: Vec::with_capacity(s.record_steps),
+                torsion_bar_nm: Vec::with_capacity(s.record_steps),
             })
             .collect();
         Injected {
@@ -83,6 +86,7 @@ impl EpsController for Injected<'_> {
             if self.step >= s.record_from_step && r.command_nm.len() < s.record_steps {
                 r.command_nm.push(y);
                 r.applied_nm.push(y + d);
+                r.torsion_bar_nm.push(sensors.torsion_bar_torque_nm);
             }
         }
         self.step += 1;

@@ -125,6 +125,10 @@ pub struct LoopMarginMeasurement {
     pub response: Vec<(f64, f64)>,
     /// Margins read off `response`.
     pub margins: StabilityMargins,
+    /// `T / U` at each frequency, as `(re, im)`: from what the plant received to the torsion-bar
+    /// torque the controller read. The plant's own response (column, wheel, hands, tires, the
+    /// torque sensor and its one-step latency), whatever the controller: a check of the plant.
+    pub torsion_bar_response: Vec<(f64, f64)>,
     /// Largest |steering-wheel angle - hold angle| during the run, rad (the run stayed small).
     pub max_angle_deviation_rad: f64,
 }
@@ -245,10 +249,12 @@ pub fn measure_loop_margins(
     }
     let mut frequencies_hz = Vec::with_capacity(segments.len());
     let mut response = Vec::with_capacity(segments.len());
+    let mut torsion_bar_response = Vec::with_capacity(segments.len());
     for (s, r) in segments.iter().zip(&injected.records) {
         if r.command_nm
             .iter()
             .chain(&r.applied_nm)
+            .chain(&r.torsion_bar_nm)
             .any(|v| !v.is_finite())
         {
             return Err(LoopMarginError::NonFinite {
@@ -258,9 +264,11 @@ pub fn measure_loop_margins(
         let w = std::f64::consts::TAU * s.frequency_hz;
         let (yr, yi) = fourier_coefficient(&r.command_nm, STEP_S, w);
         let (ur, ui) = fourier_coefficient(&r.applied_nm, STEP_S, w);
+        let (tr, ti) = fourier_coefficient(&r.torsion_bar_nm, STEP_S, w);
         let d = ur * ur + ui * ui;
         // L = -Y / U
         response.push((-(yr * ur + yi * ui) / d, -(yi * ur - yr * ui) / d));
+        torsion_bar_response.push(((tr * ur + ti * ui) / d, (ti * ur - tr * ui) / d));
         frequencies_hz.push(s.frequency_hz);
     }
     let margins = stability_margins(&frequencies_hz, &response);
@@ -268,6 +276,7 @@ pub fn measure_loop_margins(
         frequencies_hz,
         response,
         margins,
+        torsion_bar_response,
         max_angle_deviation_rad: max_dev,
     })
 }
