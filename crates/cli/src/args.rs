@@ -2,7 +2,7 @@
 
 use clap::ValueEnum;
 use steerfeel_core::recognizer::RecognizerMode;
-use steerfeel_core::Style;
+use steerfeel_core::{Calibration, Style};
 use steerfeel_sim::driver::ArmModel;
 use steerfeel_sim::scenario::ScenarioKind;
 use steerfeel_sim::sensors::SensorMode;
@@ -136,6 +136,18 @@ impl From<SensorMode> for SensorsArg {
             SensorMode::Ideal => SensorsArg::Ideal,
         }
     }
+}
+
+/// Reads a complete calibration file (TOML) and validates it; an error names the file.
+pub fn load_calibration(path: &std::path::Path) -> anyhow::Result<Calibration> {
+    use anyhow::Context;
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let cal: Calibration =
+        toml::from_str(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    cal.validate()
+        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    Ok(cal)
 }
 
 #[cfg(test)]

@@ -31,10 +31,11 @@ fn one_condition_is_measured_and_written() {
     let m = &rows[0]["measurement"];
     let f = m["frequencies_hz"].as_array().unwrap();
     let l = m["response"].as_array().unwrap();
-    // 0.3-80 Hz at 8 per octave.
-    assert_eq!(f.len(), 65);
+    // 0.3-80 Hz at 8 per octave, and the refinement's midpoints, in increasing order.
+    assert!(f.len() >= 65, "{}", f.len());
+    assert!(f.windows(2).all(|w| w[0].as_f64() < w[1].as_f64()));
     assert_eq!(l.len(), f.len());
-    assert!(f[0].as_f64().unwrap() > 0.29 && f[64].as_f64().unwrap() < 80.5);
+    assert!(f[0].as_f64().unwrap() > 0.29 && f[f.len() - 1].as_f64().unwrap() < 80.5);
     assert!(m["margins"]["modulus_margin"].as_f64().unwrap() > 0.0);
     assert!(rows[0]["meets_bar"].is_boolean());
 }

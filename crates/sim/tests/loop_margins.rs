@@ -91,7 +91,7 @@ fn measure(jobs: Vec<(Tracker, Style, PlantVariation)>, speeds: &'static [f64]) 
                             kph / 3.6,
                         );
                         spec.sensors = sensors;
-                        let m = measure_loop_margins(&spec, controller(tracker, style).as_mut())
+                        let m = measure_loop_margins(&spec, &mut || controller(tracker, style))
                             .unwrap_or_else(|e| {
                                 panic!("{tracker:?} {style:?} {hands:?} {kph}: {e}")
                             });

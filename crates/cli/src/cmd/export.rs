@@ -1,5 +1,6 @@
 //! `steerfeel export fmu`: the controller as an FMI 2.0 Co-Simulation FMU (docs/fmu.md).
 
+use crate::args::load_calibration;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
@@ -54,16 +55,6 @@ pub fn run(cmd: ExportCommand) -> Result<()> {
     match cmd {
         ExportCommand::Fmu(args) => fmu(&args),
     }
-}
-
-fn load_calibration(path: &Path) -> Result<Calibration> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let cal: Calibration =
-        toml::from_str(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-    cal.validate()
-        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-    Ok(cal)
 }
 
 /// The FMU's shared library: `$STEERFEEL_FMU_LIBRARY`, else `libsteerfeel_controller.so` beside

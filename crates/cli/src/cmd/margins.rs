@@ -6,8 +6,9 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::path::PathBuf;
-use steerfeel_core::Style;
+use steerfeel_core::{Calibration, Style};
 use steerfeel_io::write_atomic;
+use steerfeel_sim::controller::personalized::core_vehicle_parameters;
 use steerfeel_sim::controller::{
     BaselineController, EpsController, PersonalizedController, PersonalizedMpcController,
 };
@@ -22,7 +23,7 @@ use steerfeel_sim::plant_variation::PlantVariation;
 use steerfeel_sim::sensors::SensorConfig;
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
-use crate::args::StyleArg;
+use crate::args::{load_calibration, StyleArg};
 
 const EXAMPLES: &str =
     "The loop is broken at the assist-torque command: a sine d is added to the controller's
@@ -37,7 +38,8 @@ Examples:
   steerfeel margins
   steerfeel margins --controller baseline
   steerfeel margins --tracker mpc --hands off,robot --speeds-kph 20,100
-  steerfeel margins --plant-variation tire_stiffness=1.2 --json margins.json";
+  steerfeel margins --plant-variation tire_stiffness=1.2 --json margins.json
+  steerfeel vehicle calibration --out cal.toml && steerfeel margins --calibration cal.toml";
 
 /// Arguments of `margins`.
 #[derive(Args)]
@@ -58,6 +60,10 @@ pub struct MarginsArgs {
     /// Held speeds in km/h, comma-separated (0..250).
     #[arg(long, value_delimiter = ',', default_value = "0,20,60,100,140")]
     speeds_kph: Vec<f64>,
+    /// The personalized controller's calibration: a complete TOML file (`steerfeel vehicle
+    /// calibration` writes one to start from). Default: computed from the vehicle's parameters.
+    #[arg(long)]
+    calibration: Option<PathBuf>,
     /// Road friction coefficient: 1.0 dry, 0.5 wet, 0.3 snow.
     #[arg(long, default_value_t = 1.0)]
     mu: f64,
@@ -137,16 +143,17 @@ struct Report {
 
 fn controller(
     args: &MarginsArgs,
+    calibration: &Calibration,
     nominal: &PlantConfig,
     style: Style,
 ) -> Result<Box<dyn EpsController>> {
     Ok(match (args.controller, args.tracker) {
         (MarginsControllerArg::Baseline, _) => Box::new(BaselineController::default()),
         (MarginsControllerArg::Personalized, MarginsTrackerArg::Pid) => Box::new(
-            PersonalizedController::for_plant(nominal, style).context("personalized controller")?,
+            PersonalizedController::new(calibration, style).context("personalized controller")?,
         ),
         (MarginsControllerArg::Personalized, MarginsTrackerArg::Mpc) => Box::new(
-            PersonalizedMpcController::for_plant(nominal, style)
+            PersonalizedMpcController::with_calibration(calibration, nominal, style)
                 .context("personalized MPC controller")?,
         ),
     })
@@ -181,6 +188,13 @@ pub fn run(args: &MarginsArgs) -> Result<()> {
         eps: EpsParams::default(),
         road: RoadSurface { mu: args.mu },
     };
+    if args.calibration.is_some() && args.controller != MarginsControllerArg::Personalized {
+        bail!("--calibration applies to --controller personalized only");
+    }
+    let calibration = match &args.calibration {
+        Some(path) => load_calibration(path)?,
+        None => Calibration::for_vehicle(&core_vehicle_parameters(&nominal)),
+    };
     let variation = args.plant_variation.clone().unwrap_or_default();
     let plant = variation.apply(&nominal);
     let sensors = variation.apply_to_sensors(&SensorConfig::default());
@@ -203,8 +217,11 @@ pub fn run(args: &MarginsArgs) -> Result<()> {
                 kph / 3.6,
             );
             spec.sensors = sensors;
-            let mut c = controller(args, &nominal, style)?;
-            let m = measure_loop_margins(&spec, c.as_mut())
+            // Checked once here, so the factory below cannot fail.
+            controller(args, &calibration, &nominal, style)?;
+            let mut make =
+                || controller(args, &calibration, &nominal, style).expect("checked above");
+            let m = measure_loop_margins(&spec, &mut make)
                 .with_context(|| format!("hands {}, {kph} km/h", hands.name()))?;
             let g = &m.margins;
             println!(

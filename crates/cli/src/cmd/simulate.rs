@@ -30,7 +30,7 @@ use steerfeel_sim::sensors::{SensorConfig, SensorMode};
 use steerfeel_sim::trace::{trace_to_csv, CsvColumns};
 use steerfeel_sim::vehicle::{RoadSurface, TireForceModel, VehicleParams};
 
-use crate::args::{DriverArmArg, ModeArg, ScenarioArg, SensorsArg, StyleArg};
+use crate::args::{load_calibration, DriverArmArg, ModeArg, ScenarioArg, SensorsArg, StyleArg};
 
 const EXAMPLES: &str = "Examples:
   steerfeel simulate --scenario dlc --out dlc.csv
@@ -447,15 +447,4 @@ fn finish(
     );
     println!("{json}");
     Ok(())
-}
-
-/// Reads a calibration TOML and validates it; errors name the file and the field.
-fn load_calibration(path: &std::path::Path) -> Result<Calibration> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let cal: Calibration =
-        toml::from_str(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-    cal.validate()
-        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-    Ok(cal)
 }

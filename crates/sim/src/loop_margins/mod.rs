@@ -73,6 +73,8 @@ pub struct LoopMarginSpec {
     pub measure_cycles: f64,
     /// Time measured at each frequency, at least.
     pub measure_min_s: f64,
+    /// Passes that add midpoints where neighbouring points differ too much (0: the grid alone).
+    pub refinement_passes: u32,
     /// Seed of the sensor noise.
     pub seed: u64,
 }
@@ -100,9 +102,10 @@ impl LoopMarginSpec {
             amplitude_nm,
             run_in_s: 2.0,
             settle_cycles: 2.0,
-            settle_min_s: 0.3,
+            settle_min_s: 1.0,
             measure_cycles: 4.0,
-            measure_min_s: 1.0,
+            measure_min_s: 2.0,
+            refinement_passes: 3,
             seed: 1,
         }
     }
@@ -205,17 +208,25 @@ fn check(spec: &LoopMarginSpec) -> Result<(), LoopMarginError> {
     Ok(())
 }
 
-/// Runs `spec` with `controller` and reads the margins.
-pub fn measure_loop_margins(
+/// One measured point.
+struct Point {
+    frequency_hz: f64,
+    loop_response: (f64, f64),
+    torsion_bar_response: (f64, f64),
+}
+
+/// One continuous run over `frequencies_hz` (in the order given) with a fresh `controller`.
+/// Returns the points and the largest angle deviation.
+fn run_pass(
     spec: &LoopMarginSpec,
+    frequencies_hz: &[f64],
     controller: &mut dyn EpsController,
-) -> Result<LoopMarginMeasurement, LoopMarginError> {
-    check(spec)?;
+) -> Result<(Vec<Point>, f64), LoopMarginError> {
     let steps = |s: f64| (s / STEP_S).round() as u64;
     // The schedule: run-in, then each frequency's settling and measured cycles.
-    let mut segments = Vec::with_capacity(spec.frequencies_hz.len());
+    let mut segments = Vec::with_capacity(frequencies_hz.len());
     let mut at = steps(spec.run_in_s);
-    for &f_nominal in &spec.frequencies_hz {
+    for &f_nominal in frequencies_hz {
         let cycles = spec
             .measure_cycles
             .max((spec.measure_min_s * f_nominal).ceil());
@@ -247,9 +258,7 @@ pub fn measure_loop_margins(
             max_dev = max_dev.max((row.steering_wheel_angle_rad - spec.hold_angle_rad).abs());
         }
     }
-    let mut frequencies_hz = Vec::with_capacity(segments.len());
-    let mut response = Vec::with_capacity(segments.len());
-    let mut torsion_bar_response = Vec::with_capacity(segments.len());
+    let mut points = Vec::with_capacity(segments.len());
     for (s, r) in segments.iter().zip(&injected.records) {
         if r.command_nm
             .iter()
@@ -266,11 +275,64 @@ pub fn measure_loop_margins(
         let (ur, ui) = fourier_coefficient(&r.applied_nm, STEP_S, w);
         let (tr, ti) = fourier_coefficient(&r.torsion_bar_nm, STEP_S, w);
         let d = ur * ur + ui * ui;
-        // L = -Y / U
-        response.push((-(yr * ur + yi * ui) / d, -(yi * ur - yr * ui) / d));
-        torsion_bar_response.push(((tr * ur + ti * ui) / d, (ti * ur - tr * ui) / d));
-        frequencies_hz.push(s.frequency_hz);
+        points.push(Point {
+            frequency_hz: s.frequency_hz,
+            // L = -Y / U
+            loop_response: (-(yr * ur + yi * ui) / d, -(yi * ur - yr * ui) / d),
+            torsion_bar_response: ((tr * ur + ti * ui) / d, (ti * ur - tr * ui) / d),
+        });
     }
+    Ok((points, max_dev))
+}
+
+/// Geometric midpoints of the neighbouring points between which `L` turns by more than
+/// [`REFINE_PHASE_DEG`] or changes by more than [`REFINE_MAGNITUDE_DB`]: where a lightly damped
+/// mode sits, the grid is too coarse for the margins to be read off it.
+fn refinements(points: &[Point]) -> Vec<f64> {
+    let wrap = |a: f64| (a + 180.0).rem_euclid(360.0) - 180.0;
+    points
+        .windows(2)
+        .filter(|p| {
+            let (a, b) = (p[0].loop_response, p[1].loop_response);
+            let turn = wrap(b.1.atan2(b.0).to_degrees() - a.1.atan2(a.0).to_degrees()).abs();
+            let change = 20.0 * (b.0.hypot(b.1) / a.0.hypot(a.1)).log10();
+            turn > REFINE_PHASE_DEG || change.is_nan() || change.abs() > REFINE_MAGNITUDE_DB
+        })
+        .map(|p| (p[0].frequency_hz * p[1].frequency_hz).sqrt())
+        .collect()
+}
+
+/// Largest phase turn between neighbouring points before a midpoint is added, deg.
+pub const REFINE_PHASE_DEG: f64 = 20.0;
+/// Largest magnitude change between neighbouring points before a midpoint is added, dB.
+pub const REFINE_MAGNITUDE_DB: f64 = 3.0;
+
+/// Measures the loop with a fresh controller from `make_controller` for each pass and reads the
+/// margins. The first pass covers `spec.frequencies_hz`; each of up to `spec.refinement_passes`
+/// further passes measures the midpoints where neighbouring points differ too much
+/// ([`REFINE_PHASE_DEG`], [`REFINE_MAGNITUDE_DB`]), from the same run-in (the same deterministic
+/// operating point).
+pub fn measure_loop_margins(
+    spec: &LoopMarginSpec,
+    make_controller: &mut dyn FnMut() -> Box<dyn EpsController>,
+) -> Result<LoopMarginMeasurement, LoopMarginError> {
+    check(spec)?;
+    let (mut points, mut max_dev) =
+        run_pass(spec, &spec.frequencies_hz, make_controller().as_mut())?;
+    for _ in 0..spec.refinement_passes {
+        let extra = refinements(&points);
+        if extra.is_empty() {
+            break;
+        }
+        let (more, dev) = run_pass(spec, &extra, make_controller().as_mut())?;
+        max_dev = max_dev.max(dev);
+        points.extend(more);
+        points.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+    }
+    let frequencies_hz: Vec<f64> = points.iter().map(|p| p.frequency_hz).collect();
+    let response: Vec<(f64, f64)> = points.iter().map(|p| p.loop_response).collect();
+    let torsion_bar_response: Vec<(f64, f64)> =
+        points.iter().map(|p| p.torsion_bar_response).collect();
     let margins = stability_margins(&frequencies_hz, &response);
     Ok(LoopMarginMeasurement {
         frequencies_hz,

@@ -1,0 +1,107 @@
+//! Independent check of `loop_margins::stability_margins` against python-control
+//! (`control==0.10.1`, pinned by `scripts/setup-pyref.sh`, `scripts/pyref/margins_ref.py`): loops
+//! measured by injection go to `control.stability_margins` as an FRD, and the gain margin, phase
+//! margin and both crossover frequencies must agree with ours on the same points.
+//!
+//! Python is `$STEERFEEL_PYREF_PYTHON` or `<workspace>/.venv-pyref/bin/python`. Without it this
+//! test is skipped with a printed reason, or fails under `CI=true` (run `scripts/setup-pyref.sh`).
+
+use std::process::Command;
+
+use steerfeel_core::Style;
+use steerfeel_sim::controller::{EpsController, PersonalizedController, PersonalizedMpcController};
+use steerfeel_sim::driver::StyleParams;
+use steerfeel_sim::eps::EpsParams;
+use steerfeel_sim::loop_margins::{measure_loop_margins, HandCondition, LoopMarginSpec};
+use steerfeel_sim::plant::PlantConfig;
+use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
+use steerfeel_testkit::{require_or_skip, workspace_root, Tool};
+
+fn python_control(python: &std::path::Path, f_hz: &[f64], l: &[(f64, f64)], tag: &str) -> [f64; 4] {
+    let mut text = String::new();
+    for (f, (re, im)) in f_hz.iter().zip(l) {
+        text.push_str(&format!(
+            "{:.17e},{re:.17e},{im:.17e}\n",
+            std::f64::consts::TAU * f
+        ));
+    }
+    let dir = std::env::temp_dir().join(format!("steerfeel-lm-{}-{tag}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let csv = dir.join("frd.csv");
+    std::fs::write(&csv, text).expect("write");
+    let out = Command::new(python)
+        .arg(workspace_root().join("scripts/pyref/margins_ref.py"))
+        .arg(&csv)
+        .output()
+        .expect("python runs");
+    assert!(
+        out.status.success(),
+        "margins_ref.py failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let line = String::from_utf8_lossy(&out.stdout);
+    let r: Vec<f64> = line
+        .split_whitespace()
+        .map(|x| x.parse().expect("number"))
+        .collect();
+    assert_eq!(r.len(), 4, "{line}");
+    [r[0], r[1], r[2], r[3]]
+}
+
+#[test]
+fn measured_loop_margins_agree_with_python_control() {
+    let Some(python) = require_or_skip(
+        Tool::PyrefPython,
+        "measured_loop_margins_agree_with_python_control",
+    ) else {
+        return;
+    };
+    let plant = PlantConfig {
+        vehicle: VehicleParams::paper(),
+        eps: EpsParams::default(),
+        road: RoadSurface::DRY,
+    };
+    let style = Style::Normal;
+    let cases: [(&str, HandCondition, f64, bool); 3] = [
+        ("pid-off-100", HandCondition::Off, 100.0, false),
+        ("pid-relaxed-100", HandCondition::Relaxed, 100.0, false),
+        ("mpc-relaxed-60", HandCondition::Relaxed, 60.0, true),
+    ];
+    for (tag, hands, kph, mpc) in cases {
+        let mut make = || -> Box<dyn EpsController> {
+            if mpc {
+                Box::new(PersonalizedMpcController::for_plant(&plant, style).unwrap())
+            } else {
+                Box::new(PersonalizedController::for_plant(&plant, style).unwrap())
+            }
+        };
+        let spec =
+            LoopMarginSpec::standard(plant.clone(), hands, StyleParams::typical(style), kph / 3.6);
+        let m = measure_loop_margins(&spec, &mut make).expect("measures");
+        let [gm_db, pm_deg, wpc, wgc] =
+            python_control(&python, &m.frequencies_hz, &m.response, tag);
+        let ours = m.margins;
+        eprintln!("{tag}: python-control GM {gm_db} dB at {wpc} rad/s, PM {pm_deg} deg at {wgc} rad/s; ours {ours:?}");
+        match ours.gain_margin_db {
+            Some(g) => {
+                assert!((g - gm_db).abs() < 0.3, "{tag}: GM {g} vs {gm_db}");
+                let w = std::f64::consts::TAU * ours.phase_crossover_hz.unwrap();
+                assert!(
+                    (w / wpc - 1.0).abs() < 0.03,
+                    "{tag}: phase crossover {w} vs {wpc}"
+                );
+            }
+            None => assert!(
+                !gm_db.is_finite() || gm_db < 0.0,
+                "{tag}: python-control GM {gm_db}"
+            ),
+        }
+        let p = ours.phase_margin_deg.expect("a gain crossover");
+        assert!((p - pm_deg).abs() < 2.0, "{tag}: PM {p} vs {pm_deg}");
+        let w = std::f64::consts::TAU * ours.gain_crossover_hz.unwrap();
+        assert!(
+            (w / wgc - 1.0).abs() < 0.03,
+            "{tag}: gain crossover {w} vs {wgc}"
+        );
+    }
+}
