@@ -197,11 +197,12 @@ fn every_loop_stays_bounded_under_the_injection() {
 }
 
 // Bar missed (issue 10, items 2 and 5), measured on 2026-12-18 (docs/loop-margins.md): PID hands
-// off has gain margins of 2.1-4.7 dB at the 9.5 Hz wheel mode at 20-60 km/h, and the robot at
-// 20 km/h 1.5 dB and 20 deg at 2 Hz; MPC has phase margins of 15-48 deg (hands off 15-18 deg).
-// Not loosened.
+// off at 20 km/h has a gain margin of 1.6 dB at the 9.5 Hz wheel mode, the robot at 20 km/h 3.6 dB
+// and 25 deg at 2 Hz; MPC has phase margins of 10-26 deg hands off and 37-52 deg hands on; six
+// plant variations move these by a few dB and degrees (PID with relaxation_length=1.5: robot
+// 20 km/h 0.9 dB, 5 deg). Not loosened.
 #[test]
-#[ignore = "issue 10 bar missed: PID hands off GM 2.1-4.7 dB at 20-60 km/h, robot 20 km/h PM 20 deg; MPC PM 15-48 deg (docs/loop-margins.md)"]
+#[ignore = "issue 10 bar missed: PID hands off 20 km/h GM 1.6 dB, robot 20 km/h 3.6 dB / 25 deg; MPC PM 10-52 deg (docs/loop-margins.md)"]
 fn the_loop_has_6_db_and_45_deg_in_every_condition_nominal_and_varied() {
     let mut jobs = Vec::new();
     for tracker in [Tracker::Pid, Tracker::Mpc] {
