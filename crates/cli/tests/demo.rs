@@ -69,7 +69,7 @@ fn quick_demo_writes_a_complete_consistent_report() {
     let run = quick();
     let table = stdout_table(&run.outcome.summary);
     assert!(table.contains("recognition:"), "{table}");
-    assert_eq!(run.outcome.times.stages.len(), 7);
+    assert_eq!(run.outcome.times.stages.len(), 8);
     assert_eq!(run.outcome.index_html, run.dir.join("index.html"));
     let s = summary();
 
@@ -108,6 +108,38 @@ fn quick_demo_writes_a_complete_consistent_report() {
     let trace: u64 = (0..3).map(|i| c[i][i].as_u64().unwrap()).sum();
     assert!((f(&s, "/online/accuracy_vs_truth") - trace as f64 / drivers as f64).abs() < 1e-12);
     assert!(f(&s, "/offline/events_kept") <= f(&s, "/offline/events_total"));
+    // The spread over populations: the demo's own seed first, with the very figures of the online
+    // check (same model, same drivers), then further seeds, each trained and scored afresh.
+    let spread = &s["recognition_over_seeds"];
+    let seeds = spread["seeds"].as_array().expect("seeds");
+    assert_eq!(seeds.len(), 2, "--quick scores two populations");
+    assert_eq!(seeds[0]["training_seed"].as_u64(), s["seed"].as_u64());
+    assert_eq!(
+        seeds[1]["training_seed"].as_u64(),
+        Some(s["seed"].as_u64().unwrap() + 1)
+    );
+    assert_eq!(
+        f(&s, "/recognition_over_seeds/seeds/0/curve_once_vs_truth"),
+        f(&s, "/online/accuracy_vs_truth")
+    );
+    for (i, r) in seeds.iter().enumerate() {
+        for k in [
+            "curve_once_vs_truth",
+            "curve_once_vs_fcm",
+            "curve_continuous_vs_truth",
+            "paper_once_vs_truth",
+            "paper_continuous_vs_truth",
+        ] {
+            let x = r[k].as_f64().unwrap();
+            assert!((0.0..=1.0).contains(&x), "seed {i} {k} = {x}");
+        }
+    }
+    let mean: f64 = seeds
+        .iter()
+        .map(|r| r["curve_once_vs_truth"].as_f64().unwrap())
+        .sum::<f64>()
+        / 2.0;
+    assert!((f(&s, "/recognition_over_seeds/mean_curve_once_vs_truth") - mean).abs() < 1e-12);
 
     // Feel runs: 3 styles x 4 tests x (baseline, PID) + the aggressive MPC runs, dry road only.
     let runs = s["feel_runs"].as_array().unwrap();

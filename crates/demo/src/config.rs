@@ -33,6 +33,10 @@ pub const QUICK_TRAINING_DRIVERS: usize = 8;
 pub const NEW_DRIVERS: usize = 20;
 /// New drivers of `--quick`.
 pub const QUICK_NEW_DRIVERS: usize = 8;
+/// Populations the recognition is scored on (the demo's seed and the next ones), for its spread.
+pub const RECOGNITION_SEEDS: u64 = 3;
+/// The same for `--quick`.
+pub const QUICK_RECOGNITION_SEEDS: u64 = 2;
 /// Offset of the new drivers' seed from the training population's.
 pub const NEW_DRIVER_SEED_OFFSET: u64 = 1_000_000;
 
@@ -69,7 +73,22 @@ impl DemoConfig {
 
     /// Seed of the new drivers: a different draw from the training population's.
     pub fn new_driver_seed(&self) -> u64 {
-        self.seed.wrapping_add(NEW_DRIVER_SEED_OFFSET)
+        Self::new_driver_seed_for(self.seed)
+    }
+
+    /// Training seeds the recognition is scored on: the demo's and the next ones.
+    pub fn recognition_seeds(&self) -> Vec<u64> {
+        let n = if self.quick {
+            QUICK_RECOGNITION_SEEDS
+        } else {
+            RECOGNITION_SEEDS
+        };
+        (0..n).map(|k| self.seed.wrapping_add(k)).collect()
+    }
+
+    /// Seed of the new drivers scored against a model trained on population `training_seed`.
+    pub fn new_driver_seed_for(training_seed: u64) -> u64 {
+        training_seed.wrapping_add(NEW_DRIVER_SEED_OFFSET)
     }
 
     /// Roads of the feel runs.

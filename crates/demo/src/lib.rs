@@ -72,7 +72,7 @@ pub fn run(config: &DemoConfig, progress: &dyn Progress) -> Result<DemoOutcome, 
     let offline = times.time("offline training", progress, || {
         recognition::train_offline(&training, config.seed)
     })?;
-    let online = times.time("online recognition", progress, || {
+    let (online, new) = times.time("online recognition", progress, || {
         let new = population::drive(
             config.new_drivers(),
             config.new_driver_seed(),
@@ -81,7 +81,36 @@ pub fn run(config: &DemoConfig, progress: &dyn Progress) -> Result<DemoOutcome, 
             "new drivers",
             progress,
         )?;
-        Ok(recognition::recognize_online(&offline.model, &new))
+        Ok((recognition::recognize_online(&offline.model, &new), new))
+    })?;
+    let seeds = times.time("recognition over seeds", progress, || {
+        let mut out = Vec::new();
+        for seed in config.recognition_seeds() {
+            let new_seed = DemoConfig::new_driver_seed_for(seed);
+            let r = if seed == config.seed {
+                recognition::recognize_seed(&training, &new, seed, new_seed)?
+            } else {
+                let t = population::drive(
+                    config.training_drivers(),
+                    seed,
+                    &dry,
+                    config.threads,
+                    &format!("training, seed {seed}"),
+                    progress,
+                )?;
+                let n = population::drive(
+                    config.new_drivers(),
+                    new_seed,
+                    &dry,
+                    config.threads,
+                    &format!("new drivers, seed {new_seed}"),
+                    progress,
+                )?;
+                recognition::recognize_seed(&t, &n, seed, new_seed)?
+            };
+            out.push(r);
+        }
+        Ok(out)
     })?;
     let runs = times.time("feel runs", progress, || {
         let plan = feel_runs::plan(&config.roads(), &config.mpc_styles());
@@ -91,7 +120,9 @@ pub fn run(config: &DemoConfig, progress: &dyn Progress) -> Result<DemoOutcome, 
         run_pool::compare_rows(&dry, &config.mpc_styles(), progress)
     })?;
     let margins = times.time("tuning margins", progress, || Ok(margins_table(&dry)))?;
-    let summary = Summary::new(config, &training, &offline, &online, &runs, &margins);
+    let summary = Summary::new(
+        config, &training, &offline, &online, &seeds, &runs, &margins,
+    );
     times.time("plots and report", progress, || {
         let inputs = page::PageInputs {
             config,

@@ -1,13 +1,14 @@
 //! Stages (b) and (c): the offline recognition model (screening, scaling, PCA, FCM, BPNN) from the
 //! training population's events, and the online recognizer, one-shot, on new drivers.
 
+use serde::Serialize;
 use steerfeel_core::recognizer::{N_COMPONENTS, N_STYLES};
 use steerfeel_core::Style;
 use steerfeel_sim::population::DriverRun;
 use steerfeel_style::screening::screen_outliers;
 use steerfeel_style::{
-    score_drivers, train, DriverLog, Model, PopulationScore, RecognizerMode, TrainOptions,
-    TrainReport,
+    score_drivers, train, DriverLog, FeatureSet, Model, PopulationScore, RecognizerMode,
+    TrainOptions, TrainReport,
 };
 
 use crate::population::training_samples;
@@ -88,8 +89,8 @@ pub struct Online {
     pub confusion_vs_fcm: [[usize; N_STYLES]; N_STYLES],
 }
 
-/// Runs the one-shot and the continuous recognizer over each new driver's drive.
-pub fn recognize_online(model: &Model, runs: &[DriverRun]) -> Online {
+/// Scores `model` over the new drivers' drives in `mode`.
+fn score_runs(model: &Model, runs: &[DriverRun], mode: RecognizerMode) -> PopulationScore {
     let inputs: Vec<_> = runs.iter().map(|r| recognizer_inputs(&r.trace)).collect();
     let ids: Vec<String> = runs.iter().map(|r| r.driver.to_string()).collect();
     let logs: Vec<DriverLog> = runs
@@ -106,10 +107,69 @@ pub fn recognize_online(model: &Model, runs: &[DriverRun]) -> Online {
             samples,
         })
         .collect();
-    let score = score_drivers(model, &logs, RecognizerMode::Once);
+    score_drivers(model, &logs, mode)
+}
+
+/// Runs the one-shot and the continuous recognizer over each new driver's drive.
+pub fn recognize_online(model: &Model, runs: &[DriverRun]) -> Online {
+    let score = score_runs(model, runs, RecognizerMode::Once);
     Online {
         confusion_vs_fcm: score.confusion_vs_fcm,
-        continuous: score_drivers(model, &logs, RecognizerMode::Continuous),
+        continuous: score_runs(model, runs, RecognizerMode::Continuous),
         score,
     }
+}
+
+/// One seed's recognition: trained on one population, scored on new drivers, with the
+/// curve-normalized features (the default) and the paper's, one-shot and continuous.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SeedRecognition {
+    /// Seed of the training population.
+    pub training_seed: u64,
+    /// Seed of the new drivers.
+    pub new_driver_seed: u64,
+    /// Curve features, one-shot, against the latent style.
+    pub curve_once_vs_truth: f64,
+    /// Curve features, one-shot, against the FCM label of the deciding event.
+    pub curve_once_vs_fcm: f64,
+    /// Curve features, continuous, against the latent style.
+    pub curve_continuous_vs_truth: f64,
+    /// The paper's features, one-shot, against the latent style.
+    pub paper_once_vs_truth: f64,
+    /// The paper's features, continuous, against the latent style.
+    pub paper_continuous_vs_truth: f64,
+    /// The ideal classifier (latent parameters, generating distributions) on the same drivers.
+    pub ideal_vs_truth: Option<f64>,
+}
+
+/// Trains both feature sets on `training` (seed `training_seed`) and scores `new`.
+pub fn recognize_seed(
+    training: &[DriverRun],
+    new: &[DriverRun],
+    training_seed: u64,
+    new_driver_seed: u64,
+) -> Result<SeedRecognition, DemoError> {
+    let model = |features: FeatureSet| -> Result<Model, DemoError> {
+        let options = TrainOptions {
+            features,
+            ..train_options(training_seed)
+        };
+        let samples = training_samples(training, &options.segmentation);
+        Ok(train(&samples, &options)?.0)
+    };
+    let curve = model(FeatureSet::Curve)?;
+    let paper = model(FeatureSet::Paper)?;
+    let once = score_runs(&curve, new, RecognizerMode::Once);
+    Ok(SeedRecognition {
+        training_seed,
+        new_driver_seed,
+        curve_once_vs_truth: once.accuracy_vs_truth,
+        curve_once_vs_fcm: once.accuracy_vs_fcm,
+        curve_continuous_vs_truth: score_runs(&curve, new, RecognizerMode::Continuous)
+            .accuracy_vs_truth,
+        paper_once_vs_truth: score_runs(&paper, new, RecognizerMode::Once).accuracy_vs_truth,
+        paper_continuous_vs_truth: score_runs(&paper, new, RecognizerMode::Continuous)
+            .accuracy_vs_truth,
+        ideal_vs_truth: once.accuracy_ideal_vs_truth,
+    })
 }

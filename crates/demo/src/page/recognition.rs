@@ -174,12 +174,13 @@ fn against_truth(sec: &mut steerfeel_report::Section, s: &Summary, online: &Onli
          |r|^2; `paper` is Table 1 as measured). One-shot: {:.1} % of the new drivers; continuous \
          mode, which accumulates the evidence of every event: {:.1} % ({:.1} % against the FCM \
          labels). The ceiling, the ideal classifier that knows every latent parameter and the \
-         distributions they were drawn from: {ceiling}. One population only; \
-         crates/style/README.md gives the spread over five seeds.",
+         distributions they were drawn from: {ceiling}. The table after the chart gives the \
+         spread over {} training populations.",
         s.offline.features,
         100.0 * on.accuracy_vs_truth,
         100.0 * on.continuous_accuracy_vs_truth,
         100.0 * on.continuous_accuracy_vs_fcm,
+        s.recognition_over_seeds.seeds.len(),
     ));
     let all_events = online
         .continuous
@@ -222,6 +223,47 @@ fn against_truth(sec: &mut steerfeel_report::Section, s: &Summary, online: &Onli
          ideal classifier's ceiling.",
         chart,
     ));
+    let spread = &s.recognition_over_seeds;
+    let pct = |v: f64| Cell::number(100.0 * v, 0);
+    let mut t = Table::new([
+        "training seed",
+        "new-driver seed",
+        "curve: one-shot vs truth, %",
+        "curve: one-shot vs FCM, %",
+        "curve: continuous vs truth, %",
+        "paper: one-shot vs truth, %",
+        "paper: continuous vs truth, %",
+        "ideal classifier, %",
+    ])
+    .with_caption(
+        "Recognition trained on each population and scored on its new drivers, with the \
+         curve-normalized features (the default) and the paper's Table 1 features, against the \
+         drivers' latent style and against the FCM labels (issue 11's bars: one-shot mean 80 %, \
+         none below 65 %; continuous 95 %; against FCM 90 %). The last row is the mean.",
+    );
+    for r in &spread.seeds {
+        t.push_row(vec![
+            Cell::text(r.training_seed.to_string()),
+            Cell::text(r.new_driver_seed.to_string()),
+            pct(r.curve_once_vs_truth),
+            pct(r.curve_once_vs_fcm),
+            pct(r.curve_continuous_vs_truth),
+            pct(r.paper_once_vs_truth),
+            pct(r.paper_continuous_vs_truth),
+            r.ideal_vs_truth.map_or(Cell::text("-"), pct),
+        ]);
+    }
+    t.push_row(vec![
+        Cell::text("mean"),
+        Cell::text(""),
+        pct(spread.mean_curve_once_vs_truth),
+        pct(spread.mean_curve_once_vs_fcm),
+        pct(spread.mean_curve_continuous_vs_truth),
+        pct(spread.mean_paper_once_vs_truth),
+        pct(spread.mean_paper_continuous_vs_truth),
+        Cell::text(""),
+    ]);
+    sec.table(t);
     if let Some(effects) = &s.offline.style_effect_sizes {
         let mut t = Table::new(["feature", "eta^2, Table 1 value", "eta^2, clustered value"])
             .with_caption(

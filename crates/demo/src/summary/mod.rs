@@ -4,7 +4,8 @@
 mod sections;
 
 pub use sections::{
-    OfflineSummary, OnlineSummary, PidMpcSummary, PopulationSummary, RunRow, TuningSummary,
+    OfflineSummary, OnlineSummary, PidMpcSummary, PopulationSummary, RecognitionSpread, RunRow,
+    TuningSummary,
 };
 
 use serde::Serialize;
@@ -14,7 +15,7 @@ use steerfeel_style::StyleCounts;
 
 use crate::feel_runs::{pid_vs_mpc, Controller, FeelRun};
 use crate::population::simulated_s;
-use crate::recognition::{Offline, Online};
+use crate::recognition::{Offline, Online, SeedRecognition};
 use crate::DemoConfig;
 
 /// Version of the `summary.json` layout.
@@ -63,6 +64,9 @@ pub struct Summary {
     pub offline: OfflineSummary,
     /// Online check.
     pub online: OnlineSummary,
+    /// Recognition trained and scored on several populations (the demo's seed first), with the
+    /// curve-normalized and the paper's features: the spread of the figures above.
+    pub recognition_over_seeds: RecognitionSpread,
     /// Every feel run, plan order.
     pub feel_runs: Vec<RunRow>,
     /// PID against MPC.
@@ -87,6 +91,7 @@ impl Summary {
         training: &[DriverRun],
         offline: &Offline,
         online: &Online,
+        seeds: &[SeedRecognition],
         runs: &[FeelRun],
         margins: &MarginsTable,
     ) -> Self {
@@ -151,6 +156,7 @@ impl Summary {
                 continuous_accuracy_after_events: online.continuous.accuracy_after_events.clone(),
                 rows: s.rows.clone(),
             },
+            recognition_over_seeds: RecognitionSpread::new(seeds),
             feel_runs: runs
                 .iter()
                 .map(|f| RunRow {

@@ -92,6 +92,46 @@ pub struct OnlineSummary {
     pub rows: Vec<PopulationRow>,
 }
 
+/// Recognition over several populations: each seed's figures and their mean and least.
+#[derive(Debug, Clone, Serialize)]
+pub struct RecognitionSpread {
+    /// One row per training population, the demo's seed first.
+    pub seeds: Vec<crate::recognition::SeedRecognition>,
+    /// Mean over the seeds of the curve features' one-shot accuracy against truth.
+    pub mean_curve_once_vs_truth: f64,
+    /// The least of the same.
+    pub min_curve_once_vs_truth: f64,
+    /// Mean of the curve features' continuous accuracy against truth.
+    pub mean_curve_continuous_vs_truth: f64,
+    /// Mean of the curve features' one-shot accuracy against the FCM labels.
+    pub mean_curve_once_vs_fcm: f64,
+    /// Mean of the paper features' one-shot accuracy against truth.
+    pub mean_paper_once_vs_truth: f64,
+    /// Mean of the paper features' continuous accuracy against truth.
+    pub mean_paper_continuous_vs_truth: f64,
+}
+
+impl RecognitionSpread {
+    /// The spread of `seeds` (NaN means for none).
+    pub fn new(seeds: &[crate::recognition::SeedRecognition]) -> Self {
+        let mean = |f: fn(&crate::recognition::SeedRecognition) -> f64| {
+            seeds.iter().map(f).sum::<f64>() / seeds.len() as f64
+        };
+        RecognitionSpread {
+            seeds: seeds.to_vec(),
+            mean_curve_once_vs_truth: mean(|s| s.curve_once_vs_truth),
+            min_curve_once_vs_truth: seeds
+                .iter()
+                .map(|s| s.curve_once_vs_truth)
+                .fold(f64::NAN, f64::min),
+            mean_curve_continuous_vs_truth: mean(|s| s.curve_continuous_vs_truth),
+            mean_curve_once_vs_fcm: mean(|s| s.curve_once_vs_fcm),
+            mean_paper_once_vs_truth: mean(|s| s.paper_once_vs_truth),
+            mean_paper_continuous_vs_truth: mean(|s| s.paper_continuous_vs_truth),
+        }
+    }
+}
+
 /// One feel run: its key and every metric of the run.
 #[derive(Debug, Clone, Serialize)]
 pub struct RunRow {
