@@ -69,7 +69,7 @@ fn quick_demo_writes_a_complete_consistent_report() {
     let run = quick();
     let table = stdout_table(&run.outcome.summary);
     assert!(table.contains("recognition:"), "{table}");
-    assert_eq!(run.outcome.times.stages.len(), 8);
+    assert_eq!(run.outcome.times.stages.len(), 9);
     assert_eq!(run.outcome.index_html, run.dir.join("index.html"));
     let s = summary();
 
@@ -140,6 +140,21 @@ fn quick_demo_writes_a_complete_consistent_report() {
         .sum::<f64>()
         / 2.0;
     assert!((f(&s, "/recognition_over_seeds/mean_curve_once_vs_truth") - mean).abs() < 1e-12);
+    // Measured margins: --quick measures the PID loop, 4 hand conditions x 2 speeds.
+    let mm = &s["measured_margins"];
+    let rows = mm["rows"].as_array().expect("rows");
+    assert_eq!(rows.len(), 8);
+    assert_eq!(mm["conditions"].as_u64(), Some(8));
+    let meeting = rows
+        .iter()
+        .filter(|r| r["meets_bar"].as_bool().unwrap())
+        .count();
+    assert_eq!(mm["meeting_bar"].as_u64(), Some(meeting as u64));
+    for r in rows {
+        assert_eq!(r["tracker"], "pid");
+        let m = r["margins"]["modulus_margin"].as_f64().unwrap();
+        assert!(m > 0.0 && m < 2.0, "{r}");
+    }
 
     // Feel runs: 3 styles x 4 tests x (baseline, PID) + the aggressive MPC runs, dry road only.
     let runs = s["feel_runs"].as_array().unwrap();

@@ -12,6 +12,7 @@
 pub mod config;
 pub mod error;
 pub mod feel_runs;
+pub mod measured_margins;
 pub mod output;
 pub mod page;
 pub mod population;
@@ -120,9 +121,19 @@ pub fn run(config: &DemoConfig, progress: &dyn Progress) -> Result<DemoOutcome, 
         run_pool::compare_rows(&dry, &config.mpc_styles(), progress)
     })?;
     let margins = times.time("tuning margins", progress, || Ok(margins_table(&dry)))?;
-    let summary = Summary::new(
-        config, &training, &offline, &online, &seeds, &runs, &margins,
-    );
+    let measured = times.time("measured margins", progress, || {
+        measured_margins::measure(config, &dry, progress)
+    })?;
+    let summary = Summary::new(&summary::SummaryInputs {
+        config,
+        training: &training,
+        offline: &offline,
+        online: &online,
+        seeds: &seeds,
+        runs: &runs,
+        margins: &margins,
+        measured: &measured,
+    });
     times.time("plots and report", progress, || {
         let inputs = page::PageInputs {
             config,

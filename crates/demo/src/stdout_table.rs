@@ -80,8 +80,8 @@ pub fn stdout_table(s: &Summary) -> String {
     let _ =
         write!(
         out,
-        "tuning 0-140 km/h: ours min GM {:.1} dB, min PM {:.1} deg ({}); Table 2 min GM {:.1} dB, \
-         min PM {:.1} deg ({})",
+        "tuning 0-140 km/h (linearized position loop): ours min GM {:.1} dB, min PM {:.1} deg ({}); \
+         Table 2 min GM {:.1} dB, min PM {:.1} deg ({})",
         t.ours_min_gain_margin_db,
         t.ours_min_phase_margin_deg,
         if t.ours_meets_criteria { "meets 6 dB / 45 deg" } else { "misses 6 dB / 45 deg" },
@@ -92,6 +92,13 @@ pub fn stdout_table(s: &Summary) -> String {
         } else {
             format!("misses at {:?} km/h", t.table2_failing_speeds_kph)
         }
+    );
+    let m = &s.measured_margins;
+    let _ = write!(
+        out,
+        "\nmargins measured in the closed loop (sine injection, whole controller): {} of {} \
+         conditions meet 6 dB / 45 deg (docs/loop-margins.md)",
+        m.meeting_bar, m.conditions
     );
     out
 }

@@ -176,4 +176,68 @@ pub fn tuning_section(r: &mut Report, s: &Summary, margins: &MarginsTable) {
         ]);
     }
     sec.table(tab);
+    measured_section(sec, s);
+}
+
+/// The margins measured in the closed loop by sine injection, beside the model's above.
+fn measured_section(sec: &mut steerfeel_report::Section, s: &Summary) {
+    let m = &s.measured_margins;
+    sec.paragraph(format!(
+        "The same question asked of the real loop (docs/loop-margins.md; `steerfeel margins`): a \
+         sine of three times the column's breakaway friction added to the personalized controller's assist command, stepped from 0.3 to \
+         80 Hz, on the realistic plant and sensors, the wheel held on center by nothing, a relaxed \
+         or firm arm, or the steering robot, normal style. The whole controller is in the loop, \
+         not only the position loop: {} of {} conditions meet 6 dB and 45 deg. Where the model \
+         above and the measurement differ, the measurement is the car's answer: hands off the \
+         cancellation of the torsion-bar torque closes a loop through the steering wheel's 9.5 Hz \
+         mode that the model leaves out.",
+        m.meeting_bar, m.conditions
+    ));
+    let mut speeds: Vec<f64> = m.rows.iter().map(|r| r.speed_kph).collect();
+    speeds.sort_by(f64::total_cmp);
+    speeds.dedup();
+    let mut header = vec!["tracker".to_string(), "hands".to_string()];
+    header.extend(speeds.iter().map(|v| format!("{v:.0} km/h")));
+    let mut t = Table::new(header).with_caption(
+        "Measured gain margin (dB) / phase margin (deg), `-` where the band has no crossover, \
+         `!` under 6 dB (either way: the gain may rise or, below a low-frequency crossover, \
+         fall) or 45 deg.",
+    );
+    let mut keys: Vec<(String, &str)> = Vec::new();
+    for r in &m.rows {
+        let k = (format!("{:?}", r.tracker), r.hands);
+        if !keys.contains(&k) {
+            keys.push(k);
+        }
+    }
+    let f = |x: Option<f64>, bar: f64, digits: usize| match x {
+        None => "-".to_string(),
+        Some(v) => format!("{v:.digits$}{}", if v < bar { "!" } else { "" }),
+    };
+    for (tracker, hands) in keys {
+        let mut row = vec![Cell::text(tracker.to_uppercase()), Cell::text(hands)];
+        for &v in &speeds {
+            let cell = m
+                .rows
+                .iter()
+                .find(|r| {
+                    format!("{:?}", r.tracker) == tracker && r.hands == hands && r.speed_kph == v
+                })
+                .map_or("".to_string(), |r| {
+                    let g = &r.margins;
+                    let gm = match (g.gain_margin_db, g.lower_gain_margin_db) {
+                        (Some(a), Some(b)) => Some(a.min(b)),
+                        (a, b) => a.or(b),
+                    };
+                    format!(
+                        "{} / {}",
+                        f(gm, MIN_GAIN_MARGIN_DB, 1),
+                        f(g.phase_margin_deg, MIN_PHASE_MARGIN_DEG, 0)
+                    )
+                });
+            row.push(Cell::text(cell));
+        }
+        t.push_row(row);
+    }
+    sec.table(t);
 }

@@ -73,6 +73,40 @@ pub struct Summary {
     pub pid_vs_mpc: Vec<PidMpcSummary>,
     /// Tuning margins.
     pub tuning: TuningSummary,
+    /// Margins measured in the closed loop by sine injection (docs/loop-margins.md).
+    pub measured_margins: MeasuredMarginsSummary,
+}
+
+/// What [`Summary::new`] summarizes: every stage's result.
+#[derive(Clone, Copy)]
+pub struct SummaryInputs<'a> {
+    /// The demo's configuration.
+    pub config: &'a DemoConfig,
+    /// The training population.
+    pub training: &'a [DriverRun],
+    /// The offline model.
+    pub offline: &'a Offline,
+    /// The online check.
+    pub online: &'a Online,
+    /// Recognition over several populations.
+    pub seeds: &'a [SeedRecognition],
+    /// The feel runs.
+    pub runs: &'a [FeelRun],
+    /// The linearized model's margins.
+    pub margins: &'a MarginsTable,
+    /// The margins measured in the closed loop.
+    pub measured: &'a [crate::measured_margins::MeasuredMargin],
+}
+
+/// The measured margins and how many conditions meet the bar.
+#[derive(Debug, Clone, Serialize)]
+pub struct MeasuredMarginsSummary {
+    /// Conditions measured.
+    pub conditions: usize,
+    /// Of them, with gain margins of at least 6 dB and a phase margin of at least 45 deg.
+    pub meeting_bar: usize,
+    /// Every condition: tracker, hand condition, speed, margins.
+    pub rows: Vec<crate::measured_margins::MeasuredMargin>,
 }
 
 fn worst_nrmse(runs: &[FeelRun], controller: Controller) -> Option<f64> {
@@ -86,15 +120,17 @@ fn worst_nrmse(runs: &[FeelRun], controller: Controller) -> Option<f64> {
 
 impl Summary {
     /// Collects every stage's numbers.
-    pub fn new(
-        config: &DemoConfig,
-        training: &[DriverRun],
-        offline: &Offline,
-        online: &Online,
-        seeds: &[SeedRecognition],
-        runs: &[FeelRun],
-        margins: &MarginsTable,
-    ) -> Self {
+    pub fn new(inputs: &SummaryInputs) -> Self {
+        let SummaryInputs {
+            config,
+            training,
+            offline,
+            online,
+            seeds,
+            runs,
+            margins,
+            measured,
+        } = *inputs;
         let r = &offline.report;
         let s = &online.score;
         let tuning = TuningSummary::new(margins);
@@ -185,6 +221,11 @@ impl Summary {
                 })
                 .collect(),
             tuning,
+            measured_margins: MeasuredMarginsSummary {
+                conditions: measured.len(),
+                meeting_bar: measured.iter().filter(|m| m.meets_bar).count(),
+                rows: measured.to_vec(),
+            },
         }
     }
 
