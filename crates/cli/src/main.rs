@@ -33,7 +33,8 @@ enum Command {
     Train(cmd::train::TrainArgs),
     /// Recognize the driving style of a log, or score a population against its truth.
     Recognize(cmd::recognize::RecognizeArgs),
-    /// Position-loop gains and margins over 0-140 km/h, beside Table 2.
+    /// Position-loop gains and the linearized position loop's margins over 0-140 km/h, beside
+    /// Table 2 (`margins` measures the whole controller's loop).
     Tune(cmd::tune::TuneArgs),
     /// Stability margins of the EPS loop measured by sine injection in the closed loop.
     Margins(cmd::margins::MarginsArgs),

@@ -2,7 +2,10 @@
 //! motor lag and sample hold), designs position-loop PID gains for a requested closed-loop
 //! bandwidth, and reports gain margin, phase margin and crossover over 0-140 km/h for the
 //! calibration's schedule (Table 2 by default) and for the designed gains, hands off and hands on,
-//! with Table 2 side by side.
+//! with Table 2 side by side. These are the margins of the position loop alone, on a linear
+//! model; `steerfeel margins` measures the whole controller's loop in the closed-loop simulation
+//! (docs/loop-margins.md), where other paths (the torque cancellation through the steering
+//! wheel's mode) close as well.
 
 use anyhow::{bail, Result};
 use clap::Args;
@@ -11,7 +14,11 @@ use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::tune_report::{schedule_report, MarginsOut, TuneRow};
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
-const EXAMPLES: &str = "Examples:
+const EXAMPLES: &str =
+    "These are the margins of the position loop alone, on a linear model. `steerfeel margins`
+measures the whole controller's loop in the closed-loop simulation (docs/loop-margins.md).
+
+Examples:
   steerfeel tune
   steerfeel tune --speed-kph 100 --bandwidth-hz 20
   steerfeel tune --json > tune.json";
