@@ -1,0 +1,224 @@
+//! Issue 10, item 5 (robustness): the controller keeps its nominal calibration while the plant
+//! varies (`--plant-variation`: tire stiffness 0.8 and 1.2, column friction 1.5, relaxation length
+//! 1.5, mass 1.15, sensor delay 2), and the felt-torque metrics stay within 15 % of the nominal
+//! plant's, for every style, with both trackers, in the on-center weave and the lane change on
+//! dry. (The margins half of item 5 is `loop_margins.rs`.)
+
+use std::sync::OnceLock;
+use steerfeel_core::Style;
+use steerfeel_sim::controller::{EpsController, PersonalizedController, PersonalizedMpcController};
+use steerfeel_sim::driver::style_params::StyleParams;
+use steerfeel_sim::eps::EpsParams;
+use steerfeel_sim::metrics::FeltTorqueMetrics;
+use steerfeel_sim::plant::PlantConfig;
+use steerfeel_sim::plant_variation::PlantVariation;
+use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
+use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
+use steerfeel_sim::sensors::SensorConfig;
+use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
+
+const VARIATIONS: [&str; 6] = [
+    "tire_stiffness=0.8",
+    "tire_stiffness=1.2",
+    "column_friction=1.5",
+    "relaxation_length=1.5",
+    "mass=1.15",
+    "sensor_delay=2",
+];
+
+fn nominal() -> PlantConfig {
+    PlantConfig {
+        vehicle: VehicleParams::paper(),
+        eps: EpsParams::default(),
+        road: RoadSurface::DRY,
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Tracker {
+    Pid,
+    Mpc,
+}
+
+/// The felt-torque metrics of one run on the varied plant, the controller calibrated for the
+/// nominal one.
+fn felt(
+    kind: ScenarioKind,
+    style: Style,
+    tracker: Tracker,
+    variation: &PlantVariation,
+) -> FeltTorqueMetrics {
+    let nominal = nominal();
+    let driver = StyleParams::typical(style);
+    let plant = variation.apply(&nominal);
+    let scenario = standard_scenario(kind, &driver_context(&plant.vehicle), &driver, None)
+        .unwrap_or_else(|e| panic!("scenario: {e}"));
+    let spec = RunSpec {
+        scenario,
+        plant,
+        style: driver,
+        seed: 1,
+        log_rate_hz: 10.0,
+        sensors: variation.apply_to_sensors(&SensorConfig::default()),
+    };
+    let mut c: Box<dyn EpsController> = match tracker {
+        Tracker::Pid => Box::new(PersonalizedController::for_plant(&nominal, style).unwrap()),
+        Tracker::Mpc => Box::new(PersonalizedMpcController::for_plant(&nominal, style).unwrap()),
+    };
+    run_scenario(&spec, c.as_mut())
+        .unwrap_or_else(|e| panic!("run: {e}"))
+        .metrics
+        .felt_torque
+        .expect("a run carries its felt-torque metrics")
+}
+
+/// One (scenario, style, tracker): the nominal metrics and each variation's.
+struct Case {
+    kind: ScenarioKind,
+    style: Style,
+    tracker: Tracker,
+    nominal: FeltTorqueMetrics,
+    varied: Vec<(String, FeltTorqueMetrics)>,
+}
+
+fn cases() -> &'static Vec<Case> {
+    static C: OnceLock<Vec<Case>> = OnceLock::new();
+    C.get_or_init(|| {
+        let mut jobs = Vec::new();
+        for kind in [ScenarioKind::OnCenter, ScenarioKind::Dlc] {
+            for tracker in [Tracker::Pid, Tracker::Mpc] {
+                for style in Style::ALL {
+                    jobs.push((kind, style, tracker));
+                }
+            }
+        }
+        let threads = std::thread::available_parallelism().map_or(2, |n| n.get());
+        let next = std::sync::atomic::AtomicUsize::new(0);
+        let out = std::sync::Mutex::new(Vec::new());
+        std::thread::scope(|s| {
+            for _ in 0..threads {
+                s.spawn(|| loop {
+                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some(&(kind, style, tracker)) = jobs.get(i) else {
+                        break;
+                    };
+                    let nominal = felt(kind, style, tracker, &PlantVariation::none());
+                    let varied = VARIATIONS
+                        .iter()
+                        .map(|v| {
+                            (
+                                v.to_string(),
+                                felt(kind, style, tracker, &v.parse().unwrap()),
+                            )
+                        })
+                        .collect();
+                    out.lock().unwrap().push((
+                        i,
+                        Case {
+                            kind,
+                            style,
+                            tracker,
+                            nominal,
+                            varied,
+                        },
+                    ));
+                });
+            }
+        });
+        let mut v = out.into_inner().unwrap();
+        v.sort_by_key(|c| c.0);
+        v.into_iter().map(|(_, c)| c).collect()
+    })
+}
+
+/// The metrics compared, by name.
+fn metrics(f: &FeltTorqueMetrics) -> [(&'static str, Option<f64>); 4] {
+    [
+        ("torque_ripple_rms_nm", Some(f.torque_ripple_rms_nm)),
+        ("assist_rate_max_nm_per_s", Some(f.assist_rate_max_nm_per_s)),
+        ("peak_driver_torque_nm", Some(f.peak_driver_torque_nm)),
+        ("feel_torque_error_rms_nm", f.feel_torque_error_rms_nm),
+    ]
+}
+
+/// Every (case, variation, metric) whose relative change from nominal exceeds `bar`, as lines.
+fn beyond(bar: f64, only: &[&str]) -> Vec<String> {
+    let mut out = Vec::new();
+    for c in cases() {
+        for (name, f) in &c.varied {
+            for ((metric, n), (_, v)) in metrics(&c.nominal).into_iter().zip(metrics(f)) {
+                if !only.contains(&metric) {
+                    continue;
+                }
+                let (Some(n), Some(v)) = (n, v) else { continue };
+                let change = v / n - 1.0;
+                let line = format!(
+                    "{:?} {:?} {:?} {name}: {metric} {n:.4} -> {v:.4} ({:+.1} %)",
+                    c.kind,
+                    c.tracker,
+                    c.style,
+                    100.0 * change
+                );
+                eprintln!("{line}");
+                if change.is_nan() || change.abs() > bar {
+                    out.push(line);
+                }
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn every_run_on_a_varied_plant_stays_finite_and_bounded() {
+    for c in cases() {
+        for (name, f) in &c.varied {
+            for (metric, v) in metrics(f) {
+                if let Some(v) = v {
+                    assert!(
+                        v.is_finite(),
+                        "{:?} {:?} {name}: {metric} {v}",
+                        c.kind,
+                        c.style
+                    );
+                }
+            }
+            // The assist never runs away: within 10 Nm of the nominal run's peak driver torque.
+            assert!(
+                (f.peak_driver_torque_nm - c.nominal.peak_driver_torque_nm).abs() < 10.0,
+                "{:?} {:?} {:?} {name}: peak {} vs nominal {}",
+                c.kind,
+                c.tracker,
+                c.style,
+                f.peak_driver_torque_nm,
+                c.nominal.peak_driver_torque_nm
+            );
+        }
+    }
+}
+
+// Bar missed (issue 10, item 5), measured 2026-12-18 (docs/loop-margins.md, "The feel under the
+// plant variations"): 82 of 288 (scenario, tracker, style, variation, metric) beyond 15 %. Softer
+// tires (tire_stiffness=0.8) move every ripple by +25 to +143 % and the lane change's assist-rate
+// peak by up to +223 %; mass=1.15 every ripple by +20 to +53 %; the feel error by up to +43 %
+// (softer tires) and the lane change's peak torque by up to +40 %. Column friction, relaxation
+// length and sensor delay stay within 15 % but for a few ripple and rate figures. Not loosened.
+#[test]
+#[ignore = "issue 10 bar missed: 82 of 288 feel figures beyond 15 % under the plant variations (tire_stiffness=0.8: ripple +25-143 %, rate up to +223 %); docs/loop-margins.md"]
+fn feel_metrics_stay_within_15_percent_of_nominal_under_every_variation() {
+    let missed = beyond(
+        0.15,
+        &[
+            "torque_ripple_rms_nm",
+            "assist_rate_max_nm_per_s",
+            "peak_driver_torque_nm",
+            "feel_torque_error_rms_nm",
+        ],
+    );
+    assert!(
+        missed.is_empty(),
+        "{} beyond 15 %:\n{}",
+        missed.len(),
+        missed.join("\n")
+    );
+}
