@@ -6,7 +6,9 @@
 
 use std::sync::OnceLock;
 use steerfeel_core::Style;
-use steerfeel_sim::controller::{EpsController, PersonalizedController, PersonalizedMpcController};
+use steerfeel_sim::controller::{
+    BaselineController, EpsController, PersonalizedController, PersonalizedMpcController,
+};
 use steerfeel_sim::driver::style_params::StyleParams;
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::metrics::FeltTorqueMetrics;
@@ -38,6 +40,8 @@ fn nominal() -> PlantConfig {
 enum Tracker {
     Pid,
     Mpc,
+    /// The baseline controller (no tracker): how much of a change is the car's.
+    Baseline,
 }
 
 /// The felt-torque metrics of one run on the varied plant, the controller calibrated for the
@@ -64,6 +68,7 @@ fn felt(
     let mut c: Box<dyn EpsController> = match tracker {
         Tracker::Pid => Box::new(PersonalizedController::for_plant(&nominal, style).unwrap()),
         Tracker::Mpc => Box::new(PersonalizedMpcController::for_plant(&nominal, style).unwrap()),
+        Tracker::Baseline => Box::new(BaselineController::default()),
     };
     run_scenario(&spec, c.as_mut())
         .unwrap_or_else(|e| panic!("run: {e}"))
@@ -86,7 +91,7 @@ fn cases() -> &'static Vec<Case> {
     C.get_or_init(|| {
         let mut jobs = Vec::new();
         for kind in [ScenarioKind::OnCenter, ScenarioKind::Dlc] {
-            for tracker in [Tracker::Pid, Tracker::Mpc] {
+            for tracker in [Tracker::Pid, Tracker::Mpc, Tracker::Baseline] {
                 for style in Style::ALL {
                     jobs.push((kind, style, tracker));
                 }
@@ -141,7 +146,9 @@ fn metrics(f: &FeltTorqueMetrics) -> [(&'static str, Option<f64>); 4] {
     ]
 }
 
-/// Every (case, variation, metric) whose relative change from nominal exceeds `bar`, as lines.
+/// Every (case, variation, metric) of the personalized controller whose relative change from
+/// nominal exceeds `bar`, as lines. Every change is printed, the baseline's too (not held to the
+/// bar: it shows how much of a change is the car's).
 fn beyond(bar: f64, only: &[&str]) -> Vec<String> {
     let mut out = Vec::new();
     for c in cases() {
@@ -160,7 +167,7 @@ fn beyond(bar: f64, only: &[&str]) -> Vec<String> {
                     100.0 * change
                 );
                 eprintln!("{line}");
-                if change.is_nan() || change.abs() > bar {
+                if c.tracker != Tracker::Baseline && (change.is_nan() || change.abs() > bar) {
                     out.push(line);
                 }
             }
