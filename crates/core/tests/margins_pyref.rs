@@ -7,11 +7,9 @@
 //! Python is `$STEERFEEL_PYREF_PYTHON` or `<workspace>/.venv-pyref/bin/python`. Without it this
 //! test is skipped with a printed reason, or fails under `CI=true` (run `scripts/setup-pyref.sh`).
 
-use std::process::Command;
-
 use steerfeel_core::tuning::{loop_gain, margins_of, Hands, LoopController, LoopPlantModel};
 use steerfeel_core::{Calibration, VehicleParameters};
-use steerfeel_testkit::{require_or_skip, workspace_root, Tool};
+use steerfeel_testkit::{python_control_margins, require_or_skip, Tool};
 
 #[test]
 fn position_loop_margins_agree_with_python_control() {
@@ -30,32 +28,14 @@ fn position_loop_margins_agree_with_python_control() {
     let omega: Vec<f64> = (0..n)
         .map(|k| w_min * (w_max / w_min).powf(k as f64 / (n - 1) as f64))
         .collect();
-    let mut text = String::new();
-    for w in &omega {
-        let l = loop_gain(&model, &ctrl, *w);
-        text.push_str(&format!("{w:.17e},{:.17e},{:.17e}\n", l.re, l.im));
-    }
-    let dir = std::env::temp_dir().join(format!("steerfeel-margins-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let csv = dir.join("frd.csv");
-    std::fs::write(&csv, text).expect("write");
-    let out = Command::new(python)
-        .arg(workspace_root().join("scripts/pyref/margins_ref.py"))
-        .arg(&csv)
-        .output()
-        .expect("python runs");
-    assert!(
-        out.status.success(),
-        "margins_ref.py failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let line = String::from_utf8_lossy(&out.stdout);
-    let r: Vec<f64> = line
-        .split_whitespace()
-        .map(|x| x.parse().expect("number"))
+    let points: Vec<(f64, f64, f64)> = omega
+        .iter()
+        .map(|&w| {
+            let l = loop_gain(&model, &ctrl, w);
+            (w, l.re, l.im)
+        })
         .collect();
-    assert_eq!(r.len(), 4, "{line}");
-    let (gm_db, pm_deg, wpc, wgc) = (r[0], r[1], r[2], r[3]);
+    let [gm_db, pm_deg, wpc, wgc] = python_control_margins(&python, &points, "core-position-loop");
 
     let m = margins_of(|w| loop_gain(&model, &ctrl, w), w_min, w_max, n, true);
     eprintln!(
@@ -82,5 +62,4 @@ fn position_loop_margins_agree_with_python_control() {
         "gain crossover {} vs {wgc}",
         m.crossover_radps
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -4,7 +4,8 @@
 
 use serde::Serialize;
 use steerfeel_core::Style;
-use steerfeel_sim::controller::{EpsController, PersonalizedController, PersonalizedMpcController};
+pub use steerfeel_sim::compare::Tracker;
+use steerfeel_sim::controller::EpsController;
 use steerfeel_sim::driver::StyleParams;
 use steerfeel_sim::loop_margins::{
     measure_loop_margins, HandCondition, LoopMarginSpec, StabilityMargins, MIN_GAIN_MARGIN_DB,
@@ -19,16 +20,6 @@ use crate::{DemoConfig, DemoError};
 pub const SPEEDS_KPH: [f64; 5] = [0.0, 20.0, 60.0, 100.0, 140.0];
 /// Speeds of `--quick`, km/h.
 pub const QUICK_SPEEDS_KPH: [f64; 2] = [20.0, 100.0];
-
-/// The tracker of one measured loop.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Tracker {
-    /// Speed-scheduled PID.
-    Pid,
-    /// Linear MPC.
-    Mpc,
-}
 
 /// One measured condition.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -90,16 +81,9 @@ pub fn measure(
                     kph / 3.6,
                 );
                 let mut make = || -> Box<dyn EpsController> {
-                    match tracker {
-                        Tracker::Pid => Box::new(
-                            PersonalizedController::for_plant(plant, style)
-                                .expect("the default calibration is valid"),
-                        ),
-                        Tracker::Mpc => Box::new(
-                            PersonalizedMpcController::for_plant(plant, style)
-                                .expect("the default calibration is valid"),
-                        ),
-                    }
+                    tracker
+                        .controller(plant, style)
+                        .expect("the default calibration is valid")
                 };
                 let row = measure_loop_margins(&spec, &mut make)
                     .map(|m| MeasuredMargin {

@@ -33,6 +33,37 @@ impl Tracker {
             Tracker::Mpc => "mpc",
         }
     }
+
+    /// The personalized controller with this tracker, calibrated for `plant`, feel `style`.
+    pub fn controller(
+        self,
+        plant: &PlantConfig,
+        style: Style,
+    ) -> Result<Box<dyn EpsController>, crate::controller::personalized_mpc::PersonalizedMpcError>
+    {
+        let cal = steerfeel_core::Calibration::for_vehicle(
+            &crate::controller::personalized::core_vehicle_parameters(plant),
+        );
+        self.controller_with(&cal, plant, style)
+    }
+
+    /// The same on an explicit core calibration (`plant` is the MPC's prediction model).
+    pub fn controller_with(
+        self,
+        calibration: &steerfeel_core::Calibration,
+        plant: &PlantConfig,
+        style: Style,
+    ) -> Result<Box<dyn EpsController>, crate::controller::personalized_mpc::PersonalizedMpcError>
+    {
+        Ok(match self {
+            Tracker::Pid => Box::new(PersonalizedController::new(calibration, style)?),
+            Tracker::Mpc => Box::new(PersonalizedMpcController::with_calibration(
+                calibration,
+                plant,
+                style,
+            )?),
+        })
+    }
 }
 
 /// One run of the comparison.

@@ -6,9 +6,8 @@
 
 use std::sync::OnceLock;
 use steerfeel_core::Style;
-use steerfeel_sim::controller::{
-    BaselineController, EpsController, PersonalizedController, PersonalizedMpcController,
-};
+use steerfeel_sim::compare::Tracker;
+use steerfeel_sim::controller::{BaselineController, EpsController};
 use steerfeel_sim::driver::style_params::StyleParams;
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::metrics::FeltTorqueMetrics;
@@ -36,11 +35,11 @@ fn nominal() -> PlantConfig {
     }
 }
 
+/// The personalized controller with a tracker, or the baseline (how much of a change is the
+/// car's).
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Tracker {
-    Pid,
-    Mpc,
-    /// The baseline controller (no tracker): how much of a change is the car's.
+enum Controller {
+    Personalized(Tracker),
     Baseline,
 }
 
@@ -49,7 +48,7 @@ enum Tracker {
 fn felt(
     kind: ScenarioKind,
     style: Style,
-    tracker: Tracker,
+    controller: Controller,
     variation: &PlantVariation,
 ) -> FeltTorqueMetrics {
     let nominal = nominal();
@@ -65,10 +64,9 @@ fn felt(
         log_rate_hz: 10.0,
         sensors: variation.apply_to_sensors(&SensorConfig::default()),
     };
-    let mut c: Box<dyn EpsController> = match tracker {
-        Tracker::Pid => Box::new(PersonalizedController::for_plant(&nominal, style).unwrap()),
-        Tracker::Mpc => Box::new(PersonalizedMpcController::for_plant(&nominal, style).unwrap()),
-        Tracker::Baseline => Box::new(BaselineController::default()),
+    let mut c: Box<dyn EpsController> = match controller {
+        Controller::Personalized(t) => t.controller(&nominal, style).expect("valid calibration"),
+        Controller::Baseline => Box::new(BaselineController::default()),
     };
     run_scenario(&spec, c.as_mut())
         .unwrap_or_else(|e| panic!("run: {e}"))
@@ -81,7 +79,7 @@ fn felt(
 struct Case {
     kind: ScenarioKind,
     style: Style,
-    tracker: Tracker,
+    controller: Controller,
     nominal: FeltTorqueMetrics,
     varied: Vec<(String, FeltTorqueMetrics)>,
 }
@@ -91,9 +89,13 @@ fn cases() -> &'static Vec<Case> {
     C.get_or_init(|| {
         let mut jobs = Vec::new();
         for kind in [ScenarioKind::OnCenter, ScenarioKind::Dlc] {
-            for tracker in [Tracker::Pid, Tracker::Mpc, Tracker::Baseline] {
+            for controller in [
+                Controller::Personalized(Tracker::Pid),
+                Controller::Personalized(Tracker::Mpc),
+                Controller::Baseline,
+            ] {
                 for style in Style::ALL {
-                    jobs.push((kind, style, tracker));
+                    jobs.push((kind, style, controller));
                 }
             }
         }
@@ -104,16 +106,16 @@ fn cases() -> &'static Vec<Case> {
             for _ in 0..threads {
                 s.spawn(|| loop {
                     let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some(&(kind, style, tracker)) = jobs.get(i) else {
+                    let Some(&(kind, style, controller)) = jobs.get(i) else {
                         break;
                     };
-                    let nominal = felt(kind, style, tracker, &PlantVariation::none());
+                    let nominal = felt(kind, style, controller, &PlantVariation::none());
                     let varied = VARIATIONS
                         .iter()
                         .map(|v| {
                             (
                                 v.to_string(),
-                                felt(kind, style, tracker, &v.parse().unwrap()),
+                                felt(kind, style, controller, &v.parse().unwrap()),
                             )
                         })
                         .collect();
@@ -122,7 +124,7 @@ fn cases() -> &'static Vec<Case> {
                         Case {
                             kind,
                             style,
-                            tracker,
+                            controller,
                             nominal,
                             varied,
                         },
@@ -162,12 +164,12 @@ fn beyond(bar: f64, only: &[&str]) -> Vec<String> {
                 let line = format!(
                     "{:?} {:?} {:?} {name}: {metric} {n:.4} -> {v:.4} ({:+.1} %)",
                     c.kind,
-                    c.tracker,
+                    c.controller,
                     c.style,
                     100.0 * change
                 );
                 eprintln!("{line}");
-                if c.tracker != Tracker::Baseline && (change.is_nan() || change.abs() > bar) {
+                if c.controller != Controller::Baseline && (change.is_nan() || change.abs() > bar) {
                     out.push(line);
                 }
             }
@@ -195,7 +197,7 @@ fn every_run_on_a_varied_plant_stays_finite_and_bounded() {
                 (f.peak_driver_torque_nm - c.nominal.peak_driver_torque_nm).abs() < 10.0,
                 "{:?} {:?} {:?} {name}: peak {} vs nominal {}",
                 c.kind,
-                c.tracker,
+                c.controller,
                 c.style,
                 f.peak_driver_torque_nm,
                 c.nominal.peak_driver_torque_nm

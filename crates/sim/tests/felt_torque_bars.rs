@@ -6,8 +6,7 @@
 //! again with the MPC tracker.
 
 use steerfeel_core::Style;
-use steerfeel_sim::controller::personalized::PersonalizedController;
-use steerfeel_sim::controller::PersonalizedMpcController;
+use steerfeel_sim::compare::Tracker;
 use steerfeel_sim::controller::{BaselineController, EpsController};
 use steerfeel_sim::driver::style_params::StyleParams;
 use steerfeel_sim::eps::EpsParams;
@@ -51,23 +50,10 @@ fn felt(
     }
 }
 
-/// The position tracker of the personalized controller.
-#[derive(Debug, Clone, Copy)]
-enum Tracker {
-    Pid,
-    Mpc,
-}
-
 fn personalized(plant: &PlantConfig, style: Style, tracker: Tracker) -> Box<dyn EpsController> {
-    match tracker {
-        Tracker::Pid => match PersonalizedController::for_plant(plant, style) {
-            Ok(c) => Box::new(c),
-            Err(e) => panic!("calibration: {e}"),
-        },
-        Tracker::Mpc => match PersonalizedMpcController::for_plant(plant, style) {
-            Ok(c) => Box::new(c),
-            Err(e) => panic!("calibration: {e}"),
-        },
+    match tracker.controller(plant, style) {
+        Ok(c) => c,
+        Err(e) => panic!("calibration: {e}"),
     }
 }
 

@@ -4,7 +4,8 @@
 
 use std::sync::OnceLock;
 use steerfeel_core::Style;
-use steerfeel_sim::controller::{EpsController, PersonalizedController, PersonalizedMpcController};
+use steerfeel_sim::compare::Tracker;
+use steerfeel_sim::controller::EpsController;
 use steerfeel_sim::driver::StyleParams;
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::loop_margins::{
@@ -26,17 +27,10 @@ fn nominal() -> PlantConfig {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Tracker {
-    Pid,
-    Mpc,
-}
-
 fn controller(tracker: Tracker, style: Style) -> Box<dyn EpsController> {
-    match tracker {
-        Tracker::Pid => Box::new(PersonalizedController::for_plant(&nominal(), style).unwrap()),
-        Tracker::Mpc => Box::new(PersonalizedMpcController::for_plant(&nominal(), style).unwrap()),
-    }
+    tracker
+        .controller(&nominal(), style)
+        .expect("the default calibration is valid")
 }
 
 struct Row {

@@ -6,47 +6,14 @@
 //! Python is `$STEERFEEL_PYREF_PYTHON` or `<workspace>/.venv-pyref/bin/python`. Without it this
 //! test is skipped with a printed reason, or fails under `CI=true` (run `scripts/setup-pyref.sh`).
 
-use std::process::Command;
-
 use steerfeel_core::Style;
-use steerfeel_sim::controller::{EpsController, PersonalizedController, PersonalizedMpcController};
+use steerfeel_sim::compare::Tracker;
 use steerfeel_sim::driver::StyleParams;
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::loop_margins::{measure_loop_margins, HandCondition, LoopMarginSpec};
 use steerfeel_sim::plant::PlantConfig;
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
-use steerfeel_testkit::{require_or_skip, workspace_root, Tool};
-
-fn python_control(python: &std::path::Path, f_hz: &[f64], l: &[(f64, f64)], tag: &str) -> [f64; 4] {
-    let mut text = String::new();
-    for (f, (re, im)) in f_hz.iter().zip(l) {
-        text.push_str(&format!(
-            "{:.17e},{re:.17e},{im:.17e}\n",
-            std::f64::consts::TAU * f
-        ));
-    }
-    let dir = std::env::temp_dir().join(format!("steerfeel-lm-{}-{tag}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let csv = dir.join("frd.csv");
-    std::fs::write(&csv, text).expect("write");
-    let out = Command::new(python)
-        .arg(workspace_root().join("scripts/pyref/margins_ref.py"))
-        .arg(&csv)
-        .output()
-        .expect("python runs");
-    assert!(
-        out.status.success(),
-        "margins_ref.py failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let line = String::from_utf8_lossy(&out.stdout);
-    let r: Vec<f64> = line
-        .split_whitespace()
-        .map(|x| x.parse().expect("number"))
-        .collect();
-    assert_eq!(r.len(), 4, "{line}");
-    [r[0], r[1], r[2], r[3]]
-}
+use steerfeel_testkit::{python_control_margins, require_or_skip, Tool};
 
 #[test]
 fn measured_loop_margins_agree_with_python_control() {
@@ -62,24 +29,32 @@ fn measured_loop_margins_agree_with_python_control() {
         road: RoadSurface::DRY,
     };
     let style = Style::Normal;
-    let cases: [(&str, HandCondition, f64, bool); 3] = [
-        ("pid-off-100", HandCondition::Off, 100.0, false),
-        ("pid-relaxed-100", HandCondition::Relaxed, 100.0, false),
-        ("mpc-relaxed-60", HandCondition::Relaxed, 60.0, true),
+    let cases: [(&str, HandCondition, f64, Tracker); 3] = [
+        ("pid-off-100", HandCondition::Off, 100.0, Tracker::Pid),
+        (
+            "pid-relaxed-100",
+            HandCondition::Relaxed,
+            100.0,
+            Tracker::Pid,
+        ),
+        ("mpc-relaxed-60", HandCondition::Relaxed, 60.0, Tracker::Mpc),
     ];
-    for (tag, hands, kph, mpc) in cases {
-        let mut make = || -> Box<dyn EpsController> {
-            if mpc {
-                Box::new(PersonalizedMpcController::for_plant(&plant, style).unwrap())
-            } else {
-                Box::new(PersonalizedController::for_plant(&plant, style).unwrap())
-            }
+    for (tag, hands, kph, tracker) in cases {
+        let mut make = || {
+            tracker
+                .controller(&plant, style)
+                .expect("valid calibration")
         };
         let spec =
             LoopMarginSpec::standard(plant.clone(), hands, StyleParams::typical(style), kph / 3.6);
         let m = measure_loop_margins(&spec, &mut make).expect("measures");
-        let [gm_db, pm_deg, wpc, wgc] =
-            python_control(&python, &m.frequencies_hz, &m.response, tag);
+        let points: Vec<(f64, f64, f64)> = m
+            .frequencies_hz
+            .iter()
+            .zip(&m.response)
+            .map(|(f, (re, im))| (std::f64::consts::TAU * f, *re, *im))
+            .collect();
+        let [gm_db, pm_deg, wpc, wgc] = python_control_margins(&python, &points, tag);
         let ours = m.margins;
         eprintln!("{tag}: python-control GM {gm_db} dB at {wpc} rad/s, PM {pm_deg} deg at {wgc} rad/s; ours {ours:?}");
         match ours.gain_margin_db {

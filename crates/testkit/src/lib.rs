@@ -7,6 +7,7 @@
 //! it fails, because `scripts/test.sh` installs every tool before the tests run.
 
 mod browser;
+mod margins_ref;
 mod process;
 mod tool;
 
@@ -14,5 +15,6 @@ pub use browser::{
     assert_figure_rendered, assert_quiet_self_contained_load, console_lines, dump_dom, loaded_urls,
     run_chromium, DomDump, CHROMIUM_FLAGS,
 };
+pub use margins_ref::python_control_margins;
 pub use process::{run_with_watchdog, ChildOutput};
 pub use tool::{chromium, pyref_python, require_or_skip, workspace_root, Tool};

@@ -8,10 +8,9 @@ use serde::Serialize;
 use std::path::PathBuf;
 use steerfeel_core::{Calibration, Style};
 use steerfeel_io::write_atomic;
+use steerfeel_sim::compare::Tracker;
 use steerfeel_sim::controller::personalized::core_vehicle_parameters;
-use steerfeel_sim::controller::{
-    BaselineController, EpsController, PersonalizedController, PersonalizedMpcController,
-};
+use steerfeel_sim::controller::{BaselineController, EpsController};
 use steerfeel_sim::driver::StyleParams;
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::loop_margins::{
@@ -147,15 +146,15 @@ fn controller(
     nominal: &PlantConfig,
     style: Style,
 ) -> Result<Box<dyn EpsController>> {
-    Ok(match (args.controller, args.tracker) {
-        (MarginsControllerArg::Baseline, _) => Box::new(BaselineController::default()),
-        (MarginsControllerArg::Personalized, MarginsTrackerArg::Pid) => Box::new(
-            PersonalizedController::new(calibration, style).context("personalized controller")?,
-        ),
-        (MarginsControllerArg::Personalized, MarginsTrackerArg::Mpc) => Box::new(
-            PersonalizedMpcController::with_calibration(calibration, nominal, style)
-                .context("personalized MPC controller")?,
-        ),
+    let tracker = match args.tracker {
+        MarginsTrackerArg::Pid => Tracker::Pid,
+        MarginsTrackerArg::Mpc => Tracker::Mpc,
+    };
+    Ok(match args.controller {
+        MarginsControllerArg::Baseline => Box::new(BaselineController::default()),
+        MarginsControllerArg::Personalized => tracker
+            .controller_with(calibration, nominal, style)
+            .context("personalized controller")?,
     })
 }
 

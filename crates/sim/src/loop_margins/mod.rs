@@ -11,7 +11,9 @@
 //! The sines are stepped, one frequency at a time, in one continuous run: at each frequency the
 //! first cycles (at least `settle_cycles` and `settle_min_s`) are discarded, then
 //! `measure_cycles` (and at least `measure_min_s`) are measured, the frequency rounded so that
-//! they span a whole number of 1 ms steps.
+//! they span a whole number of 1 ms steps. Further runs, each with a fresh controller from the
+//! same run-in, add the midpoints where neighbouring points differ too much (a lightly damped mode
+//! between them), up to `refinement_passes` times.
 
 mod hands;
 mod injected;
@@ -80,10 +82,10 @@ pub struct LoopMarginSpec {
 }
 
 impl LoopMarginSpec {
-    /// The standard measurement: 0.3-80 Hz at [`POINTS_PER_OCTAVE`] points per octave; an amplitude of three
-    /// times the column's breakaway friction ([`AMPLITUDE_PER_BREAKAWAY`]); 2 s of run-in; at
-    /// each frequency 2 cycles (at least 0.3 s) discarded and 4 cycles (at least 1 s) measured;
-    /// on center; the default sensors.
+    /// The standard measurement: 0.3-80 Hz at [`POINTS_PER_OCTAVE`] points per octave; an
+    /// amplitude of three times the column's breakaway friction ([`AMPLITUDE_PER_BREAKAWAY`]); 2 s
+    /// of run-in; at each frequency 2 cycles (at least 1 s) discarded and 4 cycles (at least 2 s)
+    /// measured; up to three refinement passes; on center; the default sensors.
     pub fn standard(
         plant: PlantConfig,
         hands: HandCondition,
