@@ -1,6 +1,7 @@
-//! The path-following driver in the real closed loop: the simulator's plant (column EPS,
-//! nonlinear single-track vehicle) with the baseline EPS controller, run through
-//! `runner::run_scenario` exactly as the CLI runs it.
+//! The path-following driver (the default: the torque-aware impedance arm with McRuer's lead)
+//! in the real closed loop: the simulator's plant (column EPS, nonlinear single-track vehicle)
+//! with the baseline EPS controller, run through `runner::run_scenario` exactly as the CLI
+//! runs it.
 //!
 //! What is checked comes from outside the driver: the ISO 3888-1 cone track (no cone
 //! touched by the vehicle's footprint), the physics of a low-friction road (a car that cannot
@@ -118,9 +119,10 @@ fn dlc_at_60_kph_on_dry_road_touches_no_cone_for_each_style() {
 
 #[test]
 fn dlc_does_not_depend_on_the_steering_torque_level() {
-    // The driver closes its loop on the path and the wheel angle; torque is only what its arm
-    // puts out. With a third of the assist (heavy) and three times it (light) the lane change
-    // stays clean while the torque it takes differs by more than a factor of two.
+    // The driver closes its loop on the path; its arm gives whatever torque the column asks and
+    // its vision makes up the arm's extra deflection. With a third of the assist (heavy) and
+    // three times it (light) the lane change stays clean while the torque it takes differs by
+    // more than a factor of two.
     let mut peaks = Vec::new();
     for scale in [0.3, 3.0] {
         let mut controller = ScaledAssist {
@@ -142,7 +144,7 @@ fn dlc_does_not_depend_on_the_steering_torque_level() {
     assert!(peaks[0] > 2.0 * peaks[1], "peak torques {peaks:?}");
 }
 
-/// The snow lane change at 60 km/h with the servo arm (`snow_settling` holds the bars).
+/// The snow lane change at 60 km/h (`snow_settling` holds the bars).
 fn dlc_on_snow(style: Style) {
     let r = run(ScenarioKind::Dlc, style, 0.3, Some(60.0 / 3.6));
     snow_settling::assert_bounded_and_settles(&r.trace, &format!("{style:?}"));
@@ -155,12 +157,12 @@ fn dlc_on_snow_stays_bounded_and_settles() {
     }
 }
 
-// Bar missed (issue 9) on the realistic plant: the aggressive driver spins on snow (yaw rate
-// 1.05 rad/s). It counter-steers the first slide, then keeps winding the wheel while the front
-// tires are saturated (260 deg) and the car snaps the other way (docs/driver.md). On the ideal
-// plant (no sliding-friction drop, no load transfer) it stays bounded. Not loosened.
+// Bar missed (issue 9) on the realistic plant: the aggressive torque-aware driver slides on snow
+// (yaw rate 0.42 rad/s against 0.35; 130 deg of lock still on in the last 2 s against 10). It
+// counter-steers the first slide, then winds on lock (172 deg) while the front tires are
+// saturated. The earlier servo driver spun outright (1.05 rad/s). Not loosened (docs/driver.md).
 #[test]
-#[ignore = "issue 9 bar missed: the aggressive driver spins on snow on the realistic plant (docs/driver.md)"]
+#[ignore = "issue 9 bar missed: the aggressive driver slides on snow on the realistic plant (yaw rate 0.42 rad/s; docs/driver.md)"]
 fn aggressive_dlc_on_snow_stays_bounded_and_settles() {
     dlc_on_snow(Style::Aggressive);
 }

@@ -1,7 +1,6 @@
 //! The torque-aware (impedance-arm) driver in the real closed loop: its torque and its path
-//! depend on the assist it gets, and it stays stable on snow (issue 9, "Driver").
-
-mod snow_settling;
+//! depend on the assist it gets (issue 9, "Driver"). Its lane changes on dry and snow are
+//! `driver_closed_loop.rs` (it is the default driver).
 
 use steerfeel_core::Style;
 use steerfeel_sim::controller::{BaselineController, EcuOutput, EcuSensors, EpsController};
@@ -89,34 +88,13 @@ fn halving_the_assist_raises_the_impedance_drivers_torque() {
 }
 
 // Bar missed (issue 9, "halving the assist changes the path measurably"): the path moves
-// 0.028 m (servo arm 0.018 m); the bar, set before measuring, is 0.1 m. Not loosened.
+// 0.029 m (0.028 m before the lead and the lock limit); the bar, set before measuring, is 0.1 m.
+// Not loosened.
 #[test]
-#[ignore = "issue 9 bar missed: halved assist moves the path 0.028 m < 0.1 m (docs/driver.md)"]
+#[ignore = "issue 9 bar missed: halved assist moves the path 0.029 m < 0.1 m (docs/driver.md)"]
 fn halving_the_assist_moves_the_impedance_drivers_path() {
     let (_, _, dy) = halved_assist_effect();
     // Measurably: 0.1 m is a fifth of the cone track's 0.5 m clearance per side, well above
     // the sensor and path-sampling resolution.
     assert!(dy > 0.1, "path moved only {dy} m");
-}
-
-/// The snow lane change with the impedance arm (`snow_settling` holds the bars, shared with
-/// `driver_closed_loop`).
-fn impedance_driver_on_snow(style: Style) {
-    let r = dlc(ArmModel::Impedance, style, 0.3, 1.0);
-    snow_settling::assert_bounded_and_settles(&r.trace, &format!("{style:?}"));
-}
-
-#[test]
-fn impedance_driver_on_snow_stays_bounded_and_settles() {
-    for style in [Style::Normal, Style::Conservative] {
-        impedance_driver_on_snow(style);
-    }
-}
-
-// Bar missed (issue 9) on the realistic plant: the aggressive driver spins on snow (yaw rate
-// 1.11 rad/s), as with the servo arm (`driver_closed_loop`; docs/driver.md). Not loosened.
-#[test]
-#[ignore = "issue 9 bar missed: the aggressive impedance driver spins on snow on the realistic plant (docs/driver.md)"]
-fn aggressive_impedance_driver_on_snow_stays_bounded_and_settles() {
-    impedance_driver_on_snow(Style::Aggressive);
 }

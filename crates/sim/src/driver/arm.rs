@@ -25,9 +25,10 @@ use serde::Serialize;
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
 pub enum ArmModel {
     /// Stiffness, damping and felt-torque feedforward: an angle servo (the earlier model).
-    #[default]
     Servo,
-    /// Grip-dependent stiffness and damping about the intended angle, no feedforward.
+    /// Grip-dependent stiffness and damping about the intended angle, no feedforward (the
+    /// default: the torque-aware driver).
+    #[default]
     Impedance,
 }
 

@@ -169,9 +169,33 @@ fn c_anticipation(preview_time_s: f64, config: &PathFollowerConfig) -> f64 {
 }
 
 impl Default for PathFollowerConfig {
-    /// Tuned in the closed loop with the real plant (`crate::plant`) and the baseline EPS
-    /// controller; see the module docs for the sources of each number.
+    /// The torque-aware driver: [`PathFollowerConfig::for_arm`] with the default arm,
+    /// [`ArmModel::Impedance`].
     fn default() -> Self {
+        PathFollowerConfig::for_arm(ArmModel::default())
+    }
+}
+
+impl PathFollowerConfig {
+    /// The driver for an arm law, tuned in the closed loop with the realistic plant and the
+    /// baseline EPS controller (the module docs give the sources of each number;
+    /// `docs/driver.md` the identification):
+    /// - [`ArmModel::Impedance`], the torque-aware driver: McRuer's lead on (fading when the
+    ///   car slides), yaw-rate damping 0.45;
+    /// - [`ArmModel::Servo`], the earlier angle servo, exactly as it was (lead off, yaw-rate
+    ///   damping 0.6), so that figures made with it can be reproduced.
+    pub fn for_arm(arm: ArmModel) -> Self {
+        let torque_aware = arm == ArmModel::Impedance;
+        PathFollowerConfig {
+            yaw_rate_gain: if torque_aware { 0.45 } else { 0.6 },
+            arm,
+            lead: torque_aware,
+            ..PathFollowerConfig::base()
+        }
+    }
+
+    /// The fields both arm laws share (as the servo driver has them).
+    fn base() -> Self {
         PathFollowerConfig {
             near_distance_m: 8.0,
             near_time_s: 0.5,
@@ -184,7 +208,7 @@ impl Default for PathFollowerConfig {
             near_integral_gain_per_s2: 0.1,
             min_gain_speed_mps: 3.0,
             neuromuscular_lag_s: 0.1,
-            arm: ArmModel::default(),
+            arm: ArmModel::Servo,
             arm_stiffness_nm_per_rad: 40.0,
             arm_damping_nm_s_per_rad: 3.0,
             torque_feedforward_gain: 0.8,
@@ -507,8 +531,13 @@ impl Driver for PathFollower {
             self.lead_state_rad = visual;
         }
         let lead_s = if c.lead {
-            c.lead_scale * (self.ctx.path_lag.lag_s(seen.speed_mps) + c.lead_steering_lag_s)
-                / g.max(0.1).powf(c.lead_gain_exponent)
+            let full = c.lead_scale
+                * (self.ctx.path_lag.lag_s(seen.speed_mps) + c.lead_steering_lag_s)
+                / g.max(0.1).powf(c.lead_gain_exponent);
+            // The lead is adapted to the linear car: as the perceived body slip grows toward
+            // `grip.full_slip_rad` (the car sliding) it fades to none, `T_L -> T_I`.
+            let sliding = (self.slip_rad.abs() / c.grip.full_slip_rad.max(1e-6)).clamp(0.0, 1.0);
+            c.lead_lag_s + (1.0 - sliding) * (full.max(c.lead_lag_s) - c.lead_lag_s)
         } else {
             0.0
         };

@@ -14,6 +14,11 @@ pub struct CrossoverFit {
     pub effective_delay_s: f64,
     /// Phase margin, `pi + arg L(w_c)`.
     pub phase_margin_rad: f64,
+    /// Gain margin, `-20 log10 |L|` where the phase first falls through -180 deg above the
+    /// crossover (interpolated as the crossover is); `None` if it does not inside the band.
+    /// McRuer's model has `pi / (2 w_c tau_e)` of it; a loop whose `|L|` stays flat above
+    /// crossover (too much lead or rate feedback) has little, and weaves.
+    pub gain_margin_db: Option<f64>,
 }
 
 /// Why no crossover could be read.
@@ -77,11 +82,26 @@ pub fn fit_crossover(
     let wc = (w0.ln() + s * (w1.ln() - w0.ln())).exp();
     let phase_c = phase[k] + (wc - w0) / (w1 - w0) * (phase[k + 1] - phase[k]);
     let tau = std::f64::consts::TAU;
-    let phase_c = phase_c - tau * ((phase_c - std::f64::consts::FRAC_PI_2) / tau).ceil();
+    let shift = -tau * ((phase_c - std::f64::consts::FRAC_PI_2) / tau).ceil();
+    let phase_c = phase_c + shift;
+    // The first fall of the (equally shifted) phase through -pi above the crossover.
+    let below = |j: usize| phase[j] + shift <= -std::f64::consts::PI;
+    let gain_margin_db = (k..magnitude.len() - 1)
+        .find(|&j| !below(j) && below(j + 1))
+        .map(|j| {
+            let (p0, p1) = (phase[j] + shift, phase[j + 1] + shift);
+            let a = (-std::f64::consts::PI - p0) / (p1 - p0);
+            let (w0, w1) = (frequencies_radps[j], frequencies_radps[j + 1]);
+            let w = w0 + a * (w1 - w0);
+            let (m0, m1) = (magnitude[j].ln(), magnitude[j + 1].ln());
+            let m = m0 + (w.ln() - w0.ln()) / (w1.ln() - w0.ln()) * (m1 - m0);
+            -20.0 * m / std::f64::consts::LN_10
+        });
     Ok(CrossoverFit {
         crossover_radps: wc,
         effective_delay_s: (-std::f64::consts::FRAC_PI_2 - phase_c) / wc,
         phase_margin_rad: std::f64::consts::PI + phase_c,
+        gain_margin_db,
     })
 }
 
@@ -105,6 +125,14 @@ mod tests {
             assert!((fit.effective_delay_s - tau).abs() < 1e-9, "{fit:?}");
             let pm = std::f64::consts::FRAC_PI_2 - wc * tau;
             assert!((fit.phase_margin_rad - pm).abs() < 1e-9, "{fit:?}");
+            // Phase -180 deg at pi / (2 tau): |L| = 2 w_c tau / pi there.
+            let w180 = std::f64::consts::FRAC_PI_2 / tau;
+            let gm = -20.0 * (wc / w180).log10();
+            match fit.gain_margin_db {
+                Some(g) if w180 < 9.6 => assert!((g - gm).abs() < 1e-9, "{fit:?} vs {gm}"),
+                None if w180 >= 9.6 => {}
+                other => panic!("{other:?}, expected {gm} dB at {w180} rad/s"),
+            }
         }
     }
 

@@ -40,22 +40,27 @@ pub struct LoopIdentificationSpec {
 }
 
 impl LoopIdentificationSpec {
-    /// The identification used in `docs/driver.md`: seven sines of 0.25 deg each on harmonics
-    /// 4-61 of a 40 s period (0.63-9.6 rad/s, spaced about 1.5x), 10 s of run-in, two periods
-    /// measured.
+    /// The identification used in `docs/driver.md`: nine sines of 0.75 deg each on harmonics
+    /// 4-100 of a 40 s period (0.63-15.7 rad/s, spaced about 1.5x; the two above 9.6 rad/s
+    /// show the gain margin), 10 s of run-in, four periods measured. The forcing's RMS
+    /// (1.6 deg) is twice the largest style's steering remnant (0.8 deg, aggressive), so it
+    /// dominates the remnant for every style; the loop's describing function depends on the
+    /// amplitude (column stick-slip at small, the arm's grip at large; `docs/driver.md` has a
+    /// sweep).
     pub fn standard(plant: PlantConfig, style: StyleParams, arm: ArmModel, speed_mps: f64) -> Self {
         LoopIdentificationSpec {
             plant,
             sensors: SensorConfig::default(),
             style,
-            driver: PathFollowerConfig {
-                arm,
-                ..PathFollowerConfig::default()
-            },
+            driver: PathFollowerConfig::for_arm(arm),
             speed_mps,
-            forcing: SumOfSines::new(40.0, &[4, 7, 11, 17, 26, 40, 61], 0.25f64.to_radians()),
+            forcing: SumOfSines::new(
+                40.0,
+                &[4, 7, 11, 17, 26, 40, 61, 80, 100],
+                0.75f64.to_radians(),
+            ),
             settle_s: 10.0,
-            periods: 2,
+            periods: 4,
             seed: 1,
         }
     }

@@ -204,10 +204,7 @@ impl Scenario {
                     path.clone(),
                     ctx,
                     style,
-                    PathFollowerConfig {
-                        arm: *arm,
-                        ..PathFollowerConfig::default()
-                    },
+                    PathFollowerConfig::for_arm(*arm),
                     seed,
                 )),
                 None => Box::new(HandsOff),

@@ -1,4 +1,4 @@
-//! The snow lane change's bars, shared by the driver tests of both arm laws: on mu 0.3 at
+//! The snow lane change's bars (`driver_closed_loop`): on mu 0.3 at
 //! 60 km/h the lane change is beyond the tires, so cones may fall, but the car must not spin and
 //! the driver must settle on the straight run-out.
 
