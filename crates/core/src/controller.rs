@@ -392,8 +392,14 @@ fn virtual_wheel(config: &ControllerConfig, state: &mut CoreState, map_target: f
     let dt = config.dt_s();
     let gradient = state.blend.gradient(&cal.feel, v);
     let compliance = crate::vehicle_loop::angle_per_intensity(&cal.vehicle_loop, v) / gradient;
+    // min then max, not clamp: never a panic (the calibration's check keeps min <= max).
     let wn = (1.0 / libm::sqrt(cal.feel.virtual_inertia_kg_m2 * compliance))
-        .min(cal.feel.virtual_max_frequency_radps);
+        .min(cal.feel.virtual_max_frequency_radps)
+        .max(crate::table::interp1(
+            &cal.feel.speed_breakpoints_mps,
+            &cal.feel.virtual_min_frequency_radps,
+            libm::fabs(v),
+        ));
     let zeta = cal.feel.virtual_damping_ratio;
     // Transient damping: extra damping on the high-passed rate. It damps the mode the virtual
     // inertia forms with a stiff hand (or a steering robot) on the torsion bar, at a few Hz, and

@@ -56,6 +56,14 @@ pub struct FeelCalibration {
     pub virtual_damping_ratio: f64,
     /// Upper bound of its natural frequency, rad/s.
     pub virtual_max_frequency_radps: f64,
+    /// Lower bound of its natural frequency, rad/s, over `speed_breakpoints_mps`
+    /// (crates/core/README.md, "The virtual wheel's bandwidth"). On a compliant map
+    /// `1/sqrt(J_v g)` falls into the driver's steering band at speed (a lane change steers at
+    /// 0.5-0.7 Hz): the rendered torque then lags the motion and the lightest map becomes the
+    /// heaviest lane change. Where the bound applies, the inertia rendered is `1 / (w_min^2 g)`
+    /// instead of `J_v`. Zero at parking and town speeds, where the full inertia keeps the
+    /// hands-off and parking loops stable.
+    pub virtual_min_frequency_radps: [f64; SCHEDULE_POINTS],
     /// Transient damping of the virtual wheel, Nm s/rad at the wheel, acting on the wheel rate
     /// high-passed at `virtual_transient_corner_radps`. It damps the mode the virtual inertia forms
     /// with a stiff hold (hand or steering robot) on the torsion bar, about
@@ -124,6 +132,9 @@ impl Default for FeelCalibration {
             virtual_inertia_kg_m2: 0.15,
             virtual_damping_ratio: 0.5,
             virtual_max_frequency_radps: 20.0,
+            // 1.3 Hz from 60 km/h: about twice a lane change's steering frequency (assumed;
+            // 10 rad/s rang on the conservative map, see the README); none at 0-20 km/h.
+            virtual_min_frequency_radps: [0.0, 0.0, 4.0, 8.0, 8.0, 8.0, 8.0, 8.0],
             virtual_transient_damping_nm_s_per_rad: 4.0,
             virtual_transient_corner_radps: 8.0,
         }
@@ -141,9 +152,16 @@ impl FeelCalibration {
         check_fields!(f, self,
             positive: blend_time_s, virtual_inertia_kg_m2, virtual_damping_ratio,
                 virtual_max_frequency_radps;
-            non_negative: virtual_transient_damping_nm_s_per_rad;
+            non_negative: virtual_min_frequency_radps, virtual_transient_damping_nm_s_per_rad;
             positive: virtual_transient_corner_radps;
         );
+        if self
+            .virtual_min_frequency_radps
+            .iter()
+            .any(|w| *w > self.virtual_max_frequency_radps)
+        {
+            return Err(f.out_of_range("virtual_min_frequency_radps"));
+        }
         Ok(())
     }
 }

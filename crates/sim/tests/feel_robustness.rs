@@ -196,12 +196,10 @@ fn every_run_on_a_varied_plant_stays_finite() {
     }
 }
 
-// Bar missed (issue 10) since the torque-aware driver became the default (2026-12-18): on softer
-// tires (tire_stiffness=0.8) the conservative style's lane change peaks at 31.5 Nm against
-// 18.1 Nm on the nominal plant with PID, 40.8 against 16.5 Nm with MPC (the guard is 10 Nm
-// either way). With the earlier servo driver every run held. Not loosened.
+// With the torque-aware driver and the virtual wheel's natural frequency unfloored, the
+// conservative lane change on softer tires peaked 13-24 Nm above nominal (31.5 against 18.1 Nm
+// with PID); with the floor (crates/core/README.md, "The virtual wheel's bandwidth") it holds.
 #[test]
-#[ignore = "issue 10 bar missed: with the torque-aware driver the conservative lane change on softer tires peaks 13-24 Nm above nominal (docs/driver.md)"]
 fn the_assist_never_runs_away_on_a_varied_plant() {
     let mut missed = Vec::new();
     for c in cases() {
@@ -222,7 +220,8 @@ fn the_assist_never_runs_away_on_a_varied_plant() {
     assert!(missed.is_empty(), "{missed:#?}");
 }
 
-// With the torque-aware driver (the default since 2026-12-18) 81 of the 288 figures are beyond 15 %.
+// With the torque-aware driver (the default since 2026-12-18) and the virtual wheel's frequency
+// floor, 88 of the 288 figures are beyond 15 %.
 // Bar missed (issue 10, item 5), measured 2026-12-18 with the earlier servo driver (docs/loop-margins.md, "The feel under the
 // plant variations"): 82 of 288 (scenario, tracker, style, variation, metric) beyond 15 %. Softer
 // tires (tire_stiffness=0.8) move every ripple by +25 to +143 % and the lane change's assist-rate
@@ -230,7 +229,7 @@ fn the_assist_never_runs_away_on_a_varied_plant() {
 // (softer tires) and the lane change's peak torque by up to +40 %. Column friction, relaxation
 // length and sensor delay stay within 15 % but for a few ripple and rate figures. Not loosened.
 #[test]
-#[ignore = "issue 10 bar missed: 81 of 288 feel figures beyond 15 % under the plant variations (82 with the earlier servo driver); docs/loop-margins.md"]
+#[ignore = "issue 10 bar missed: 88 of 288 feel figures beyond 15 % under the plant variations (82 with the earlier servo driver); docs/loop-margins.md"]
 fn feel_metrics_stay_within_15_percent_of_nominal_under_every_variation() {
     let missed = beyond(
         0.15,

@@ -118,10 +118,10 @@ fn each_style_feels_closest_to_its_own_target_and_the_baseline_has_none() {
 
 /// Issue 10's bar: `feel_torque_error_rms_nm` at most 0.5 Nm in on-center and lane change on dry,
 /// every style. Missed today with the torque-aware driver (on-center 0.67 / 0.56 / under 0.5 Nm,
-/// lane change 3.5 / 3.3 / 3.4 Nm for aggressive / normal / conservative; with the earlier servo
+/// lane change 3.4 / 2.4 / 1.6 Nm for aggressive / normal / conservative (3.5 / 3.3 / 3.4 before the virtual wheel's frequency floor); with the earlier servo
 /// driver 0.65 / 0.53 / 0.44 and 3.3 / 3.3 / 3.6); kept as written, not loosened.
 #[test]
-#[ignore = "missed: the lane change's felt torque is 3.3-3.5 Nm RMS off the target feel, on-center up to 0.67 Nm (crates/core/README.md)"]
+#[ignore = "missed: the lane change's felt torque is 1.6-3.4 Nm RMS off the target feel, on-center up to 0.67 Nm (crates/core/README.md)"]
 fn feel_torque_error_is_within_half_a_newton_metre_on_dry() {
     let cal = Calibration::for_vehicle(
         &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),

@@ -109,12 +109,13 @@ fn lane_change_has_no_limit_cycle_on_dry_and_wet_for_any_style() {
 }
 
 // Bar missed (issue 10) on snow since the torque-aware driver became the default (2026-12-18):
-// ripple 0.39 / 0.98 / 0.63 Nm (aggressive / normal / conservative; bar 0.171 from the baseline's
-// 0.101), assist rate 2 451 / 9 818 / 8 653 Nm/s.
+// ripple 0.25 / 0.18 / 0.21 Nm (aggressive / normal / conservative; bar 0.171 from the baseline's
+// 0.101), assist rate 6 340 / 2 002 / 1 930 Nm/s (before the virtual wheel's frequency floor
+// 0.39 / 0.98 / 0.63 Nm and up to 9 818 Nm/s).
 // Dry and wet hold (ripple 0.099-0.127 Nm, rate 636-868 Nm/s). With the earlier angle-servo
 // driver snow held too. Not loosened (docs/driver.md, "What the torque-aware driver shows").
 #[test]
-#[ignore = "issue 10 bar missed: with the torque-aware driver the PID lane change on snow rings (ripple 0.39-0.98 Nm, rate up to 9 818 Nm/s)"]
+#[ignore = "issue 10 bar missed: with the torque-aware driver the PID lane change on snow rings (ripple 0.18-0.25 Nm, rate up to 6 340 Nm/s)"]
 fn lane_change_has_no_limit_cycle_on_snow_for_any_style() {
     let failures = misses(ScenarioKind::Dlc, &[0.3], &[None], Tracker::Pid);
     assert!(failures.is_empty(), "{failures:#?}");
@@ -138,11 +139,11 @@ fn with_the_mpc_tracker_the_lane_change_on_dry_and_wet_has_no_limit_cycle_either
 }
 
 // Bar missed (issue 10): with the MPC tracker the snow lane change rings as the PID's does:
-// ripple 0.22 / 6.57 / 0.65 Nm (aggressive / normal / conservative; bar 0.171), rate up to
-// 9 505 Nm/s. (With the earlier servo driver only the conservative style missed, 0.1298 against
+// ripple 0.18 / 0.20 / 0.26 Nm (aggressive / normal / conservative; bar 0.171), rate up to
+// 2 438 Nm/s (before the virtual wheel's frequency floor up to 6.57 Nm and 9 505 Nm/s). (With the earlier servo driver only the conservative style missed, 0.1298 against
 // 0.1288 Nm.) Dry and wet hold. Not loosened.
 #[test]
-#[ignore = "issue 10 bar missed: with the torque-aware driver the MPC lane change on snow rings (ripple 0.22-6.57 Nm, rate up to 9 505 Nm/s)"]
+#[ignore = "issue 10 bar missed: with the torque-aware driver the MPC lane change on snow rings (ripple 0.18-0.26 Nm, rate up to 2 438 Nm/s)"]
 fn with_the_mpc_tracker_the_lane_change_on_snow_has_no_limit_cycle_either() {
     let failures = misses(ScenarioKind::Dlc, &[0.3], &[None], Tracker::Mpc);
     assert!(failures.is_empty(), "{failures:#?}");
