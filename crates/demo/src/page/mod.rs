@@ -55,8 +55,9 @@ pub fn build(inputs: &PageInputs<'_>) -> Report {
     r.with_figure_dir(PLOTS_DIR);
     r.intro(format!(
         "Every number on this page was produced by one steerfeel demo{} run (seed {}) on \
-         built-in defaults: {} simulated drivers (1:2:1 aggressive, normal, conservative) drove \
-         the eleven-curve recognition course with the baseline controller; their steering events \
+         built-in defaults: {} simulated drivers (1:2:1 aggressive, normal, conservative; the \
+         torque-aware path-following driver of docs/driver.md) drove the eleven-curve \
+         recognition course with the baseline controller; their steering events \
          trained the recognition model (Table 1 features, PCA, Fuzzy C-Means, a 3-10-3 network); \
          {} new drivers were recognized online; then each style's feel controller ran the \
          standard tests on {} against the baseline. All data are in summary.json.",
