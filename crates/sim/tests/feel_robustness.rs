@@ -12,20 +12,11 @@ use steerfeel_sim::driver::style_params::StyleParams;
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::metrics::FeltTorqueMetrics;
 use steerfeel_sim::plant::PlantConfig;
-use steerfeel_sim::plant_variation::PlantVariation;
+use steerfeel_sim::plant_variation::{PlantVariation, ROBUSTNESS_SET};
 use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
 use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
 use steerfeel_sim::sensors::SensorConfig;
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
-
-const VARIATIONS: [&str; 6] = [
-    "tire_stiffness=0.8",
-    "tire_stiffness=1.2",
-    "column_friction=1.5",
-    "relaxation_length=1.5",
-    "mass=1.15",
-    "sensor_delay=2",
-];
 
 fn nominal() -> PlantConfig {
     PlantConfig {
@@ -110,7 +101,7 @@ fn cases() -> &'static Vec<Case> {
                         break;
                     };
                     let nominal = felt(kind, style, controller, &PlantVariation::none());
-                    let varied = VARIATIONS
+                    let varied = ROBUSTNESS_SET
                         .iter()
                         .map(|v| {
                             (

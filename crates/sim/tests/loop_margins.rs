@@ -200,14 +200,7 @@ fn every_loop_stays_bounded_under_the_injection() {
 fn the_loop_has_6_db_and_45_deg_in_every_condition_nominal_and_varied() {
     let mut jobs = Vec::new();
     for tracker in [Tracker::Pid, Tracker::Mpc] {
-        for v in [
-            "tire_stiffness=0.8",
-            "tire_stiffness=1.2",
-            "column_friction=1.5",
-            "relaxation_length=1.5",
-            "mass=1.15",
-            "sensor_delay=2",
-        ] {
+        for v in steerfeel_sim::plant_variation::ROBUSTNESS_SET {
             jobs.push((tracker, Style::Normal, v.parse().unwrap()));
         }
     }

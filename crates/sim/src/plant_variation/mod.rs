@@ -21,6 +21,18 @@ use crate::sensors::SensorConfig;
 use std::fmt;
 use std::str::FromStr;
 
+/// The six variations the feel must survive (issue 10, robustness): softer and stiffer tires,
+/// more column friction, longer relaxation, more mass, twice the sensor delay. The margins and
+/// the feel-robustness tests both run this set.
+pub const ROBUSTNESS_SET: [&str; 6] = [
+    "tire_stiffness=0.8",
+    "tire_stiffness=1.2",
+    "column_friction=1.5",
+    "relaxation_length=1.5",
+    "mass=1.15",
+    "sensor_delay=2",
+];
+
 /// A list of parameter scalings, applied in order (a key given twice multiplies).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct PlantVariation {
@@ -109,6 +121,14 @@ impl fmt::Display for PlantVariation {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_robustness_set_parses() {
+        for v in ROBUSTNESS_SET {
+            let p: PlantVariation = v.parse().unwrap();
+            assert_eq!(p.to_string(), v);
+        }
+    }
     use crate::eps::EpsParams;
     use crate::vehicle::{RoadSurface, VehicleParams};
 
