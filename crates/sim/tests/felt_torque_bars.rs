@@ -3,7 +3,8 @@
 //! `torque_ripple_rms_nm` <= 1.5 x the baseline's in the same conditions + 0.02 Nm, and
 //! `assist_rate_max_nm_per_s` <= 1 000 Nm/s; and the same bars in the lane change at its default
 //! speed on dry, wet and snow (`crates/core/README.md`, "The grip factor's two stages"); and both
-//! again with the MPC tracker.
+//! again with the MPC tracker. Then the effort bars of the lane change: the styles' peak driver
+//! torques ordered, and the normal style's at most 1.3x the baseline's.
 
 use steerfeel_core::Style;
 use steerfeel_sim::compare::Tracker;
@@ -146,5 +147,78 @@ fn with_the_mpc_tracker_the_lane_change_on_dry_and_wet_has_no_limit_cycle_either
 #[ignore = "issue 10 bar missed: with the torque-aware driver the MPC lane change on snow rings (ripple 0.18-0.26 Nm, rate up to 2 438 Nm/s)"]
 fn with_the_mpc_tracker_the_lane_change_on_snow_has_no_limit_cycle_either() {
     let failures = misses(ScenarioKind::Dlc, &[0.3], &[None], Tracker::Mpc);
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// The lane change at its default speed on road `mu` with the same (normal, torque-aware) driver for
+/// every controller: the peak driver torque of each style (in [`Style::ALL`] order) and the
+/// baseline's. The driver and the path are the same, so the lateral acceleration is matched.
+fn lane_change_peaks(mu: f64, tracker: Tracker) -> ([f64; 3], f64) {
+    let plant = PlantConfig {
+        vehicle: VehicleParams::paper(),
+        eps: EpsParams::default(),
+        road: RoadSurface { mu: 1.0 },
+    };
+    let base = felt(
+        ScenarioKind::Dlc,
+        mu,
+        None,
+        &mut BaselineController::default(),
+    );
+    let peaks = Style::ALL.map(|style| {
+        let mut c = personalized(&plant, style, tracker);
+        felt(ScenarioKind::Dlc, mu, None, c.as_mut()).peak_driver_torque_nm
+    });
+    eprintln!(
+        "{tracker:?} lane change mu {mu}: peak driver torque aggressive {:.2} / normal {:.2} / conservative {:.2} Nm, baseline {:.2} Nm (normal {:.2}x)",
+        peaks[Style::Aggressive.index()],
+        peaks[Style::Normal.index()],
+        peaks[Style::Conservative.index()],
+        base.peak_driver_torque_nm,
+        peaks[Style::Normal.index()] / base.peak_driver_torque_nm
+    );
+    (peaks, base.peak_driver_torque_nm)
+}
+
+/// Issue 10's effort order: in the lane change on dry, wet and snow, with both trackers, the peak
+/// driver torque is ordered aggressive > normal > conservative.
+#[test]
+fn lane_change_effort_is_ordered_by_style_on_every_road() {
+    let mut failures = Vec::new();
+    for tracker in Tracker::ALL {
+        for mu in [1.0, 0.5, 0.3] {
+            let (p, _) = lane_change_peaks(mu, tracker);
+            let [a, n, c] =
+                [Style::Aggressive, Style::Normal, Style::Conservative].map(|s| p[s.index()]);
+            if !(a > n && n > c) {
+                failures.push(format!("{tracker:?} mu {mu}: {a:.2} / {n:.2} / {c:.2} Nm"));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+// Bar missed (issue 10, "Effort"): the normal style's lane-change peak is 1.48 / 1.52 / 2.23x the
+// baseline's with the PID tracker (dry / wet / snow: 8.60 / 8.67 / 12.56 Nm against 5.81 / 5.70 /
+// 5.64 Nm) and 1.34 / 1.39 / 2.22x with the MPC (7.81 / 7.92 / 12.52 Nm). On dry the peaks are
+// transients, not the map: the turn-in from a held straight, where return-to-center still holds
+// the reference while it hands over (8.6 Nm at 0.03 m/s^2), and the virtual wheel's lag behind the
+// map at the quick steering of each lane (crates/core/README.md, "Lane-change effort"). Not
+// loosened.
+#[test]
+#[ignore = "issue 10 bar missed: the normal style's lane-change peak is 1.34-2.23x the baseline's (bar 1.3x)"]
+fn lane_change_effort_of_the_normal_style_is_near_the_baseline_on_every_road() {
+    let mut failures = Vec::new();
+    for tracker in Tracker::ALL {
+        for mu in [1.0, 0.5, 0.3] {
+            let (p, base) = lane_change_peaks(mu, tracker);
+            let n = p[Style::Normal.index()];
+            if n > 1.3 * base {
+                failures.push(format!(
+                    "{tracker:?} mu {mu}: normal {n:.2} Nm against 1.3 x {base:.2} Nm"
+                ));
+            }
+        }
+    }
     assert!(failures.is_empty(), "{failures:#?}");
 }
