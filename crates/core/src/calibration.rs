@@ -10,6 +10,7 @@
 use crate::error::CalibrationError;
 pub use crate::fault::InputLimits;
 pub use crate::feel_map::{FeelCalibration, FeelMapCalibration};
+pub use crate::grip_limit::GripLimitCalibration;
 pub use crate::hysteresis::HysteresisCalibration;
 pub use crate::intensity::IntensityCalibration;
 pub use crate::limiter::TorqueLimits;
@@ -50,6 +51,10 @@ pub struct Calibration {
     pub limits: TorqueLimits,
     /// Input plausibility limits.
     pub input_limits: InputLimits,
+    /// Handover to a conventional assist at the grip limit. (A calibration without it gets the
+    /// default.)
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub grip_limit: GripLimitCalibration,
 }
 
 impl Calibration {
@@ -69,6 +74,7 @@ impl Calibration {
             position_loop: PositionLoopCalibration::for_vehicle(p),
             limits: TorqueLimits::default(),
             input_limits: InputLimits::default(),
+            grip_limit: GripLimitCalibration::default(),
         }
     }
 
@@ -89,7 +95,8 @@ impl Calibration {
         self.vehicle_loop.validate("vehicle_loop")?;
         self.position_loop.validate("position_loop")?;
         self.limits.validate("limits")?;
-        self.input_limits.validate("input_limits")
+        self.input_limits.validate("input_limits")?;
+        self.grip_limit.validate("grip_limit")
     }
 }
 

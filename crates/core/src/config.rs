@@ -17,6 +17,8 @@ pub struct ControllerConfig {
     pub(crate) blend_rate_per_step: f64,
     pub(crate) transient_damping_coefficient: f64,
     pub(crate) recovery_steps: u32,
+    /// Factor by which the grip-limit handover's bumpless-transfer offset decays per step.
+    pub(crate) transfer_decay_per_step: f64,
     pub(crate) estimate_coefficients: crate::estimate::EstimateCoefficients,
 }
 
@@ -52,6 +54,7 @@ impl ControllerConfig {
                 1.0 / c.feel.virtual_transient_corner_radps,
                 dt_s,
             ),
+            transfer_decay_per_step: 1.0 - lowpass_coefficient(c.grip_limit.transfer_decay_s, dt_s),
             recovery_steps: if recovery < 1.0 {
                 1
             } else if recovery > 1.0e9 {

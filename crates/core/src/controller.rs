@@ -5,8 +5,11 @@
 //! T_tb ─► intended = T_tb − hysteresis(θ, ω, v) ─► feel map (blended over styles) ─► a*
 //! a*, actual intensity ─► vehicle loop (PID + feedthrough) ─► inverse chassis map ─► θ*
 //! θ*, return-to-center ─► reference θ_ref ─► position tracker (PID, or any PositionTracker)
-//!   ─► inverse steering map − T_tb ─► limiter ─► assist torque at the column
+//!   ─► inverse steering map − T_tb ─► (grip-limit handover) ─► limiter ─► assist torque
 //! ```
+//!
+//! Where the tires are saturated, the output is handed over to a conventional assist and back
+//! ([`crate::grip_limit`]).
 //!
 //! Faults: a non-finite or implausible input (or, defensively, a non-finite internal result) sets
 //! [`Status::Fault`]; the output then ramps to zero at `limits.fault_ramp_nm_per_s`, never by a step.
@@ -26,6 +29,10 @@ use crate::position_loop::{hold_parameters, PidTracker, PositionTracker, Tracker
 use crate::return_to_center::{self, ReturnToCenterState};
 use crate::vehicle_loop::{self, VehicleLoopInput, VehicleLoopState};
 use crate::Style;
+
+/// Below this the bumpless-transfer offset snaps to zero, rad: far below any angle sensor's
+/// resolution, and it spares the decay's multiply once the offset is gone.
+const TRANSFER_OFFSET_SNAP_RAD: f64 = 1e-9;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Mode {
@@ -63,6 +70,8 @@ struct CoreState {
     last_assist_nm: f64,
     last_limited: LimitDirection,
     authority_nm: f64,
+    grip_limit: crate::grip_limit::GripLimitState,
+    transfer_offset_rad: f64,
 }
 
 impl ControllerState {
@@ -86,6 +95,8 @@ impl ControllerState {
                 last_assist_nm: 0.0,
                 last_limited: LimitDirection::None,
                 authority_nm: config.calibration().limits.max_assist_nm,
+                grip_limit: crate::grip_limit::GripLimitState::default(),
+                transfer_offset_rad: 0.0,
             },
             tracker: PidTracker::new(config.calibration().position_loop, config.dt_s()),
         }
@@ -132,6 +143,8 @@ impl CoreState {
         // load (the column twisted against the wheel) does not step the error.
         self.reference_rad = input.column_angle_rad;
         self.reference_rate_radps = 0.0;
+        self.grip_limit = crate::grip_limit::GripLimitState::default();
+        self.transfer_offset_rad = 0.0;
         self.last_torque_nm = input.torsion_bar_torque_nm;
         tracker.reset(input.column_angle_rad);
         self.mode = Mode::Running;
@@ -227,11 +240,26 @@ fn step_core<T: PositionTracker>(
     let intended = hand - hyst.total_nm();
     state.blend.advance(input.style, config.blend_rate_per_step);
     let map_target = state.blend.target_intensity(&cal.feel, intended, v);
-    let target_intensity = virtual_wheel(config, state, map_target, v);
     // One blend of angle and lateral acceleration, for the estimate the loop closes on and for
     // the measurement the grip check reads.
     let blend = IntensityBlend::new(&cal.vehicle, &cal.intensity, theta, v);
     let intensity = blend.of(est.lateral_accel_mps2);
+    let target_intensity = virtual_wheel(config, state, map_target, v);
+    // The grip-limit handover's weight as the last step left it (this step's is decided below,
+    // from this step's grip factor). Fully handed over to the conventional assist, the
+    // personalized law's states track the car, not what the map asked of a saturated tire
+    // (bumpless transfer): the virtual wheel holds the intensity achieved, so at the handback the
+    // vehicle loop's error starts at zero. While the weight ramps either way they run on their
+    // own, so a transfer never kicks the law that is still in the output.
+    let handed_over = state.grip_limit.weight();
+    let tracking = state.grip_limit.ramp >= 1.0;
+    let target_intensity = if tracking {
+        state.target_intensity_mps2 = intensity;
+        state.target_intensity_rate = 0.0;
+        intensity
+    } else {
+        target_intensity
+    };
 
     // Module 2: vehicle-motion loop.
     let vl = vehicle_loop::update(
@@ -244,13 +272,28 @@ fn step_core<T: PositionTracker>(
             steering_wheel_angle_rad: theta,
             speed_mps: v,
             freeze_integrator: state.rtc.activation > 0.0
-                || state.last_limited != LimitDirection::None,
+                || state.last_limited != LimitDirection::None
+                || handed_over > 0.0,
             measured_weight: blend.weight,
+            correction_weight: 1.0 - handed_over,
         },
         &config.vehicle_coefficients,
         dt,
     );
-    let target_angle = vl.target_angle_rad;
+    // Bumpless transfer of the angle: fully handed over, an offset takes up the difference between
+    // the wheel and the vehicle loop's target angle (on a saturated tire the wheel is past what
+    // the linear map gives for the intensity achieved); otherwise it decays over
+    // `grip_limit.transfer_decay_s`, while the vehicle loop's integrator, frozen until the
+    // handback, takes the model error over.
+    if tracking {
+        state.transfer_offset_rad = input.column_angle_rad - vl.target_angle_rad;
+    } else if state.transfer_offset_rad != 0.0 {
+        state.transfer_offset_rad *= config.transfer_decay_per_step;
+        if libm::fabs(state.transfer_offset_rad) < TRANSFER_OFFSET_SNAP_RAD {
+            state.transfer_offset_rad = 0.0;
+        }
+    }
+    let target_angle = vl.target_angle_rad + state.transfer_offset_rad;
 
     // Return-to-center shapes the position reference.
     // It reads the column angle: its trajectory is a position reference, in the column-angle
@@ -269,6 +312,20 @@ fn step_core<T: PositionTracker>(
         dt,
     );
     let wanted_reference = target_angle + rtc.activation * (rtc.desired_angle_rad - target_angle);
+    // At the grip limit the output is handed over to the conventional assist, and the reference
+    // follows the wheel meanwhile, so the handback starts where the wheel is.
+    // What the wheel angle gives in the linear range (the column angle: the loops' space).
+    let linear_intensity = input.column_angle_rad / vl.angle_per_intensity_rad_per_mps2;
+    let handover = crate::grip_limit::update(
+        &cal.grip_limit,
+        &mut state.grip_limit,
+        vl.grip_factor,
+        intensity - linear_intensity,
+        input.steering_wheel_rate_radps,
+        dt,
+    );
+    let wanted_reference =
+        wanted_reference + handover * (input.column_angle_rad - wanted_reference);
     let (reference, reference_rate) = shape_reference(
         wanted_reference,
         state.reference_rad,
@@ -311,7 +368,18 @@ fn step_core<T: PositionTracker>(
     };
     let tr = tracker.track(&tracker_input);
     let feedback = k_fb * (tr.nominal_position_rad - state.reference_rad);
-    let command = hold + feedback - cancellation;
+    let personalized = hold + feedback - cancellation;
+    let conventional = if handover > 0.0 {
+        crate::grip_limit::conventional_assist_nm(
+            &cal.grip_limit,
+            t_tb,
+            input.steering_wheel_rate_radps,
+            v,
+        )
+    } else {
+        0.0
+    };
+    let command = personalized + handover * (conventional - personalized);
     if !command.is_finite() {
         let fault = InputFault {
             field: InputField::Internal,
@@ -358,6 +426,7 @@ fn step_core<T: PositionTracker>(
         vehicle_i_mps2: vl.i_mps2,
         vehicle_d_mps2: vl.d_mps2,
         grip_factor: vl.grip_factor,
+        conventional_weight: handover,
         target_steering_wheel_angle_rad: target_angle,
         position_reference_rad: state.reference_rad,
         measured_position_rad: measured,

@@ -20,6 +20,7 @@ pub mod estimate;
 pub mod fault;
 pub mod feel_map;
 pub mod filters;
+pub mod grip_limit;
 pub mod hysteresis;
 pub mod input;
 pub mod intensity;

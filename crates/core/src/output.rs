@@ -54,6 +54,9 @@ pub struct StepOutput {
     pub vehicle_d_mps2: f64,
     /// Grip factor of the vehicle loop's anti-windup, 0 (saturated tire) ..1.
     pub grip_factor: f64,
+    /// Weight of the conventional assist in the output, 0..1: the grip-limit handover
+    /// ([`crate::grip_limit`]); 0 is the personalized law alone.
+    pub conventional_weight: f64,
     /// Target steering-wheel angle from the inverse chassis map, rad.
     pub target_steering_wheel_angle_rad: f64,
     /// Position reference after return-to-center and the reference rate limit, rad.
@@ -113,6 +116,7 @@ impl StepOutput {
             vehicle_i_mps2: 0.0,
             vehicle_d_mps2: 0.0,
             grip_factor: 1.0,
+            conventional_weight: 0.0,
             target_steering_wheel_angle_rad: 0.0,
             position_reference_rad: 0.0,
             measured_position_rad: 0.0,

@@ -150,6 +150,8 @@ pub struct VehicleLoopOutput {
     pub d_mps2: f64,
     /// Grip factor 0..1 (0 = tire saturated, correction faded out).
     pub grip_factor: f64,
+    /// The inverse chassis map's gain at this speed, rad per m/s^2 ([`angle_per_intensity`]).
+    pub angle_per_intensity_rad_per_mps2: f64,
 }
 
 /// Inverse steady-state chassis map at `speed_mps`: steering-wheel angle per intensity, rad per m/s^2.
@@ -183,6 +185,10 @@ pub struct VehicleLoopInput {
     /// is the kinematic equivalent of the angle (parking), the inverse chassis map is exact and a
     /// feedback on it would only fight the driver's hand.
     pub measured_weight: f64,
+    /// Weight of the proportional and derivative correction, 0..1: the controller passes one
+    /// minus the grip-limit handover's weight ([`crate::grip_limit`]), so while the output is
+    /// handed over and the wheel moves freely the correction does not wind up against it.
+    pub correction_weight: f64,
 }
 
 /// The loop's low-pass coefficients for one controller period, computed once per configuration.
@@ -274,17 +280,19 @@ pub fn update(
             .derivative
             .update(error, coefficients.derivative, dt_s);
     let p = cal.kp * error;
-    let correction = (effective_grip * (p + d) + state.integral_mps2)
+    let pd_weight = input.correction_weight * effective_grip;
+    let correction = (pd_weight * (p + d) + state.integral_mps2)
         .clamp(-cal.correction_limit_mps2, cal.correction_limit_mps2);
     let nominal = input.target_mps2 + correction;
     VehicleLoopOutput {
         nominal_intensity_mps2: nominal,
         target_angle_rad: nominal * gain,
         ff_mps2: input.target_mps2,
-        p_mps2: effective_grip * p,
+        p_mps2: pd_weight * p,
         i_mps2: state.integral_mps2,
-        d_mps2: effective_grip * d,
+        d_mps2: pd_weight * d,
         grip_factor,
+        angle_per_intensity_rad_per_mps2: gain,
     }
 }
 
@@ -302,6 +310,7 @@ mod tests {
             speed_mps: 25.0,
             freeze_integrator: false,
             measured_weight: 1.0,
+            correction_weight: 1.0,
         }
     }
 

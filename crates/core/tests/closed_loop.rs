@@ -120,6 +120,7 @@ struct Log {
     assist: Vec<f64>,
     vehicle_i: Vec<f64>,
     friction: Vec<f64>,
+    conventional: Vec<f64>,
 }
 
 /// Runs `seconds` of closed loop; `hand(t, plant)` is the driver.
@@ -143,6 +144,7 @@ fn run(
         assist: vec![],
         vehicle_i: vec![],
         friction: vec![],
+        conventional: vec![],
     };
     let mut a_y = 0.0;
     let n = (seconds / dt) as usize;
@@ -174,6 +176,7 @@ fn run(
         log.assist.push(out.assist_torque_nm);
         log.vehicle_i.push(out.vehicle_i_mps2);
         log.friction.push(out.friction_torque_nm);
+        log.conventional.push(out.conventional_weight);
         for _ in 0..sub {
             a_y = plant.advance(h, cmd, hand(t)).a_y;
         }
@@ -182,10 +185,30 @@ fn run(
 }
 
 fn config() -> ControllerConfig {
-    match steerfeel_core::ControllerConfig::new(&Calibration::default(), 0.001) {
+    config_of(&Calibration::default())
+}
+
+fn config_of(calibration: &Calibration) -> ControllerConfig {
+    match steerfeel_core::ControllerConfig::new(calibration, 0.001) {
         Ok(c) => c,
         Err(e) => panic!("{e}"),
     }
+}
+
+/// The vehicle loop's integrator stays under 0.5 m/s^2 from sample `windup_from` on, and the wheel
+/// angle moves over less than 3 deg from sample `settled_from` on.
+fn assert_settled_without_windup(log: &Log, windup_from: usize, settled_from: usize) {
+    for i in &log.vehicle_i[windup_from..] {
+        assert!(i.abs() < 0.5, "vehicle-loop integrator wound up: {i}");
+    }
+    let (lo, hi) = log.angle[settled_from..]
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+    assert!(
+        hi - lo < 3f64.to_radians(),
+        "angle oscillates over {} deg",
+        (hi - lo).to_degrees()
+    );
 }
 
 fn mean(x: &[f64]) -> f64 {
@@ -367,8 +390,14 @@ fn hands_off_at_speed_settles_without_sustained_oscillation() {
 
 #[test]
 fn snowy_road_does_not_wind_up_or_oscillate() {
-    // mu 0.3 at 80 km/h and 10 Nm held: the map asks for more than ~2.9 m/s^2 of grip.
-    let cfg = config();
+    // mu 0.3 at 80 km/h and 10 Nm held: the map asks for more than ~2.9 m/s^2 of grip. This is
+    // the personalized law's own anti-windup, so the grip-limit handover is off: with it, the
+    // conventional assist passes the collapsed rack load to the hand, and a hand that is a pure
+    // torque source (no stiffness, unlike an arm) winds the wheel to the lock, as it would on any
+    // conventional EPS (`the_grip_limit_hands_over_to_a_conventional_assist` below).
+    let mut calibration = Calibration::default();
+    calibration.grip_limit.enabled = false;
+    let cfg = config_of(&calibration);
     let mut p = Plant::new(80.0 / 3.6, 0.3);
     let log = run(&cfg, Style::Normal, &mut p, 8.0, |t| {
         Hand::Torque(10.0 * (t / 1.0).min(1.0))
@@ -379,19 +408,70 @@ fn snowy_road_does_not_wind_up_or_oscillate() {
         target > 0.3 * G * 1.3,
         "target {target} must exceed grip for this test"
     );
-    for i in &log.vehicle_i[tail..] {
-        assert!(i.abs() < 0.5, "vehicle-loop integrator wound up: {i}");
-    }
-    let ang = &log.angle[tail..];
-    let (lo, hi) = ang
-        .iter()
-        .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
-    assert!(
-        hi - lo < 3f64.to_radians(),
-        "angle oscillates over {} deg",
-        (hi - lo).to_degrees()
-    );
+    assert_settled_without_windup(&log, tail, tail);
     for a in &log.assist {
         assert!(a.abs() <= 81.0);
     }
+}
+
+/// Held by an arm (40 Nm/rad about 150 deg) at 80 km/h on mu 0.3: far beyond grip. Without the
+/// grip-limit handover the position loop holds the wheel where the map puts it and the assist
+/// opposes the arm; with it (the default) the output is the conventional assist, which never
+/// opposes the driver's torque beyond its damping, the wheel settles where the arm and the rack's
+/// collapsed load balance, and nothing winds up, oscillates or faults.
+#[test]
+fn the_grip_limit_hands_over_to_a_conventional_assist() {
+    let hold = |t: f64| Hand::Hold {
+        angle_rad: 150f64.to_radians() * (t / 1.0).min(1.0),
+    };
+    let opposing = |log: &Log| {
+        log.torque
+            .iter()
+            .zip(&log.assist)
+            .fold(
+                0.0f64,
+                |m, (t, a)| if t * a < 0.0 { m.max(a.abs()) } else { m },
+            )
+    };
+    let mut calibration = Calibration::default();
+    calibration.grip_limit.enabled = false;
+    let without = run(
+        &config_of(&calibration),
+        Style::Normal,
+        &mut Plant::new(80.0 / 3.6, 0.3),
+        6.0,
+        hold,
+    );
+    let log = run(
+        &config(),
+        Style::Normal,
+        &mut Plant::new(80.0 / 3.6, 0.3),
+        6.0,
+        hold,
+    );
+    let tail = log.t.len() - 3000;
+    eprintln!(
+        "assist opposing the driver: {:.2} Nm without the handover, {:.2} Nm with it; peak driver torque {:.2} / {:.2} Nm",
+        opposing(&without),
+        opposing(&log),
+        without.torque.iter().fold(0.0f64, |m, x| m.max(x.abs())),
+        log.torque.iter().fold(0.0f64, |m, x| m.max(x.abs())),
+    );
+    assert!(
+        log.conventional[tail..].iter().all(|w| *w == 1.0),
+        "handed over for the last 3 s"
+    );
+    let peak_ay = log.a_y.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    assert!(peak_ay < 0.3 * G * 1.05, "beyond grip: a_y {peak_ay}");
+    assert_settled_without_windup(&log, 0, tail);
+    // Handed over, the assist opposes the driver only through its damping (0.12 Nm s/rad at
+    // 80 km/h) and the transition; take the last 3 s.
+    let late = log.torque[tail..]
+        .iter()
+        .zip(&log.assist[tail..])
+        .fold(
+            0.0f64,
+            |m, (t, a)| if t * a < 0.0 { m.max(a.abs()) } else { m },
+        );
+    assert!(late < 0.5, "assist opposes the driver by {late} Nm");
 }

@@ -4,7 +4,8 @@
 //! `assist_rate_max_nm_per_s` <= 1 000 Nm/s; and the same bars in the lane change at its default
 //! speed on dry, wet and snow (`crates/core/README.md`, "The grip factor's two stages"); and both
 //! again with the MPC tracker. Then the effort bars of the lane change: the styles' peak driver
-//! torques ordered, and the normal style's at most 1.3x the baseline's.
+//! torques ordered, and the normal style's at most 1.3x the baseline's; and the low-grip bar: no
+//! more cones than the baseline on wet and snow.
 
 use steerfeel_core::Style;
 use steerfeel_sim::compare::Tracker;
@@ -13,16 +14,16 @@ use steerfeel_sim::driver::style_params::StyleParams;
 use steerfeel_sim::eps::EpsParams;
 use steerfeel_sim::metrics::FeltTorqueMetrics;
 use steerfeel_sim::plant::PlantConfig;
-use steerfeel_sim::runner::{driver_context, run_scenario, RunSpec};
+use steerfeel_sim::runner::{driver_context, run_scenario, RunResult, RunSpec};
 use steerfeel_sim::scenario::{standard_scenario, ScenarioKind};
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 
-fn felt(
+fn run(
     kind: ScenarioKind,
     mu: f64,
     speed_mps: Option<f64>,
     controller: &mut dyn EpsController,
-) -> FeltTorqueMetrics {
+) -> RunResult {
     let vehicle = VehicleParams::paper();
     let style = StyleParams::typical(Style::Normal);
     let scenario = match standard_scenario(kind, &driver_context(&vehicle), &style, speed_mps) {
@@ -43,11 +44,20 @@ fn felt(
         sensors: steerfeel_sim::sensors::SensorConfig::default(),
     };
     match run_scenario(&spec, controller) {
-        Ok(r) => match r.metrics.felt_torque {
-            Some(f) => f,
-            None => panic!("a run always carries its felt-torque metrics"),
-        },
+        Ok(r) => r,
         Err(e) => panic!("run: {e}"),
+    }
+}
+
+fn felt(
+    kind: ScenarioKind,
+    mu: f64,
+    speed_mps: Option<f64>,
+    controller: &mut dyn EpsController,
+) -> FeltTorqueMetrics {
+    match run(kind, mu, speed_mps, controller).metrics.felt_torque {
+        Some(f) => f,
+        None => panic!("a run always carries its felt-torque metrics"),
     }
 }
 
@@ -109,14 +119,10 @@ fn lane_change_has_no_limit_cycle_on_dry_and_wet_for_any_style() {
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
-// Bar missed (issue 10) on snow since the torque-aware driver became the default (2026-12-18):
-// ripple 0.25 / 0.18 / 0.21 Nm (aggressive / normal / conservative; bar 0.171 from the baseline's
-// 0.101), assist rate 6 340 / 2 002 / 1 930 Nm/s (before the virtual wheel's frequency floor
-// 0.39 / 0.98 / 0.63 Nm and up to 9 818 Nm/s).
-// Dry and wet hold (ripple 0.099-0.127 Nm, rate 636-868 Nm/s). With the earlier angle-servo
-// driver snow held too. Not loosened (docs/driver.md, "What the torque-aware driver shows").
+// On snow the grip-limit handover carries it (crates/core/README.md, "At the grip limit"): before
+// it, with the torque-aware driver, ripple 0.24 / 0.18 / 0.23 Nm and assist rate 6 340 / 2 051 /
+// 2 261 Nm/s (aggressive / normal / conservative; bar 0.171 Nm, 1 000 Nm/s).
 #[test]
-#[ignore = "issue 10 bar missed: with the torque-aware driver the PID lane change on snow rings (ripple 0.18-0.25 Nm, rate up to 6 340 Nm/s)"]
 fn lane_change_has_no_limit_cycle_on_snow_for_any_style() {
     let failures = misses(ScenarioKind::Dlc, &[0.3], &[None], Tracker::Pid);
     assert!(failures.is_empty(), "{failures:#?}");
@@ -139,12 +145,8 @@ fn with_the_mpc_tracker_the_lane_change_on_dry_and_wet_has_no_limit_cycle_either
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
-// Bar missed (issue 10): with the MPC tracker the snow lane change rings as the PID's does:
-// ripple 0.18 / 0.20 / 0.26 Nm (aggressive / normal / conservative; bar 0.171), rate up to
-// 2 438 Nm/s (before the virtual wheel's frequency floor up to 6.57 Nm and 9 505 Nm/s). (With the earlier servo driver only the conservative style missed, 0.1298 against
-// 0.1288 Nm.) Dry and wet hold. Not loosened.
+// With the grip-limit handover (before it ripple 0.18-0.26 Nm, rate up to 2 438 Nm/s).
 #[test]
-#[ignore = "issue 10 bar missed: with the torque-aware driver the MPC lane change on snow rings (ripple 0.18-0.26 Nm, rate up to 2 438 Nm/s)"]
 fn with_the_mpc_tracker_the_lane_change_on_snow_has_no_limit_cycle_either() {
     let failures = misses(ScenarioKind::Dlc, &[0.3], &[None], Tracker::Mpc);
     assert!(failures.is_empty(), "{failures:#?}");
@@ -198,15 +200,15 @@ fn lane_change_effort_is_ordered_by_style_on_every_road() {
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
-// Bar missed (issue 10, "Effort"): the normal style's lane-change peak is 1.48 / 1.52 / 2.23x the
-// baseline's with the PID tracker (dry / wet / snow: 8.60 / 8.67 / 12.56 Nm against 5.81 / 5.70 /
-// 5.64 Nm) and 1.34 / 1.39 / 2.22x with the MPC (7.81 / 7.92 / 12.52 Nm). On dry the peaks are
+// Bar missed (issue 10, "Effort"): the normal style's lane-change peak is 1.48 / 1.52 / 1.70x the
+// baseline's with the PID tracker (dry / wet / snow: 8.60 / 8.67 / 9.60 Nm against 5.81 / 5.70 /
+// 5.64 Nm) and 1.34 / 1.39 / 1.78x with the MPC (7.81 / 7.92 / 10.01 Nm). On dry the peaks are
 // transients, not the map: the turn-in from a held straight, where return-to-center still holds
 // the reference while it hands over (8.6 Nm at 0.03 m/s^2), and the virtual wheel's lag behind the
 // map at the quick steering of each lane (crates/core/README.md, "Lane-change effort"). Not
 // loosened.
 #[test]
-#[ignore = "issue 10 bar missed: the normal style's lane-change peak is 1.34-2.23x the baseline's (bar 1.3x)"]
+#[ignore = "issue 10 bar missed: the normal style's lane-change peak is 1.34-1.78x the baseline's (bar 1.3x)"]
 fn lane_change_effort_of_the_normal_style_is_near_the_baseline_on_every_road() {
     let mut failures = Vec::new();
     for tracker in Tracker::ALL {
@@ -220,5 +222,59 @@ fn lane_change_effort_of_the_normal_style_is_near_the_baseline_on_every_road() {
             }
         }
     }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// Cones of the lane change at its default speed on road `mu` (same normal driver): each style's
+/// with `tracker` that hit more than the baseline's.
+fn cone_misses(mu: f64, tracker: Tracker) -> Vec<String> {
+    let plant = PlantConfig {
+        vehicle: VehicleParams::paper(),
+        eps: EpsParams::default(),
+        road: RoadSurface { mu: 1.0 },
+    };
+    let cones = |c: &mut dyn EpsController| match run(ScenarioKind::Dlc, mu, None, c)
+        .metrics
+        .double_lane_change
+    {
+        Some(m) => m.cones_hit,
+        None => panic!("a lane change carries its metrics"),
+    };
+    let base = cones(&mut BaselineController::default());
+    let mut failures = Vec::new();
+    for style in Style::ALL {
+        let n = cones(personalized(&plant, style, tracker).as_mut());
+        eprintln!("{tracker:?} lane change mu {mu} {style:?}: {n} cones, baseline {base}");
+        if n > base {
+            failures.push(format!(
+                "{tracker:?} mu {mu} {style:?}: {n} cones against {base}"
+            ));
+        }
+    }
+    failures
+}
+
+/// Issue 10, "Low grip": on mu 0.5 the personalized controller hits no more cones than the
+/// baseline with the same driver, every style, both trackers.
+#[test]
+fn wet_lane_change_hits_no_more_cones_than_the_baseline() {
+    let failures: Vec<String> = Tracker::ALL
+        .iter()
+        .flat_map(|&t| cone_misses(0.5, t))
+        .collect();
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+// Bar missed (issue 10, "Low grip") on mu 0.3: with the grip-limit handover the styles hit 8 / 7 / 7
+// cones with the PID and 8 / 7 / 6 with the MPC (aggressive / normal / conservative) against the
+// baseline's 6 (before the handover 8 / 8 / 8 with the PID; crates/core/README.md, "At the grip
+// limit"). Not loosened.
+#[test]
+#[ignore = "issue 10 bar missed: on snow the lane change hits 6-8 cones against the baseline's 6"]
+fn snowy_lane_change_hits_no_more_cones_than_the_baseline() {
+    let failures: Vec<String> = Tracker::ALL
+        .iter()
+        .flat_map(|&t| cone_misses(0.3, t))
+        .collect();
     assert!(failures.is_empty(), "{failures:#?}");
 }

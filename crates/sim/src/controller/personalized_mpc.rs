@@ -132,6 +132,11 @@ impl PersonalizedMpcController {
         self.tracker.last_output()
     }
 
+    /// The core's last step output with all its internal signals (`None` before the first step).
+    pub fn last_output(&self) -> Option<&steerfeel_core::StepOutput> {
+        self.core.last_output()
+    }
+
     /// How the steps went so far.
     pub fn counts(&self) -> MpcCounts {
         let c = self.tracker.counts();
