@@ -475,3 +475,78 @@ fn the_grip_limit_hands_over_to_a_conventional_assist() {
         );
     assert!(late < 0.5, "assist opposes the driver by {late} Nm");
 }
+
+/// Issue 10, item 4: near the grip limit the feel tells the driver that grip is fading. An arm
+/// (40 Nm/rad) winds its target slowly from 0 to 150 deg at 80 km/h on mu 0.3; the torsion-bar
+/// torque the driver feels, smoothed over 0.2 s, peaks and then falls while the lateral
+/// acceleration stays at the road's limit, as the aligning torque does (the rack load collapses
+/// with the pneumatic trail). Without the grip-limit handover the position loop keeps the feel on
+/// the map and the torque only rises (27.8 Nm at the end of the ramp, against a peak of 7.4 Nm
+/// falling to 2.8 Nm with it).
+#[test]
+fn the_felt_torque_drops_past_the_grip_limit() {
+    let ramp = |t: f64| Hand::Hold {
+        angle_rad: 150f64.to_radians() * (t / 8.0).min(1.0),
+    };
+    let smoothed = |x: &[f64]| -> Vec<f64> {
+        let w = 200;
+        (0..x.len())
+            .map(|k| {
+                let lo = k.saturating_sub(w);
+                x[lo..=k].iter().sum::<f64>() / (k + 1 - lo) as f64
+            })
+            .collect()
+    };
+    let drop_after_peak = |log: &Log| {
+        let t = smoothed(&log.torque);
+        let (k_peak, peak) = t.iter().enumerate().fold((0, 0.0f64), |(kb, b), (k, x)| {
+            if x.abs() > b {
+                (k, x.abs())
+            } else {
+                (kb, b)
+            }
+        });
+        let end = t[t.len() - 1].abs();
+        (log.t[k_peak], peak, end)
+    };
+    let mut calibration = Calibration::default();
+    calibration.grip_limit.enabled = false;
+    let without = run(
+        &config_of(&calibration),
+        Style::Normal,
+        &mut Plant::new(80.0 / 3.6, 0.3),
+        9.0,
+        ramp,
+    );
+    let log = run(
+        &config(),
+        Style::Normal,
+        &mut Plant::new(80.0 / 3.6, 0.3),
+        9.0,
+        ramp,
+    );
+    let (t0, p0, e0) = drop_after_peak(&without);
+    let (t1, p1, e1) = drop_after_peak(&log);
+    eprintln!(
+        "felt torque without the handover: peak {p0:.2} Nm at {t0:.2} s, {e0:.2} Nm at the end; with it: peak {p1:.2} Nm at {t1:.2} s, {e1:.2} Nm at the end"
+    );
+    let peak_ay = log.a_y.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    assert!(peak_ay < 0.3 * G * 1.05, "beyond grip: a_y {peak_ay}");
+    let ay_at_peak = log.a_y[(t1 / 0.001) as usize].abs();
+    eprintln!("a_y at the torque peak {ay_at_peak:.2} m/s^2, largest {peak_ay:.2} m/s^2");
+    // The torque peaks near the limit (the lateral acceleration within 20 % of its largest) and
+    // then falls by at least 20 % (assumed: twice a 10 % just-noticeable difference of torque)
+    // while the arm still winds on; without the handover it does neither.
+    assert!(
+        ay_at_peak > 0.8 * peak_ay,
+        "torque peaked at {ay_at_peak} m/s^2"
+    );
+    assert!(
+        t1 < 7.0 && e1 < 0.8 * p1,
+        "with the handover: peak {p1} at {t1} s, end {e1}"
+    );
+    assert!(
+        e0 > 0.8 * p0,
+        "without it the torque keeps rising: peak {p0}, end {e0}"
+    );
+}
