@@ -373,6 +373,7 @@ fn step_core<T: PositionTracker>(
         crate::grip_limit::conventional_assist_nm(
             &cal.grip_limit,
             t_tb,
+            theta,
             input.steering_wheel_rate_radps,
             v,
         )

@@ -2,9 +2,9 @@
 //! map asks for a lateral acceleration the road does not give), and holding the wheel on a
 //! reference built from that map makes the position loop fight the driver (crates/core/README.md,
 //! "At the grip limit"). Then the controller hands its output over to a conventional assist, a
-//! boost curve on the torsion-bar torque with damping, which passes the rack's own load, and so the
-//! aligning torque's drop, on to the driver; while handed over, the position reference follows the
-//! wheel, so the handback starts from where the wheel is.
+//! boost curve on the torsion-bar torque with damping and an active return, which passes the rack's
+//! own load, and so the aligning torque's drop, on to the driver; while handed over, the position
+//! reference follows the wheel, so the handback starts from where the wheel is.
 //!
 //! The handover is a latch, not a gain: it engages when the vehicle loop's grip factor falls below
 //! `engage_grip_factor` and releases only after the factor has stayed above `release_grip_factor`
@@ -55,6 +55,12 @@ pub struct GripLimitCalibration {
     pub boost_quadratic_gain_per_nm: [f64; SCHEDULE_POINTS],
     /// Assist damping on the steering-wheel rate, Nm s/rad.
     pub damping_nm_s_per_rad: [f64; SCHEDULE_POINTS],
+    /// Active-return stiffness on the steering-wheel angle, Nm/rad.
+    pub return_gain_nm_per_rad: [f64; SCHEDULE_POINTS],
+    /// Active-return torque limit, Nm.
+    pub return_limit_nm: f64,
+    /// The active return fades out as |torsion-bar torque| rises to this, Nm.
+    pub return_fade_torque_nm: f64,
 }
 
 impl Default for GripLimitCalibration {
@@ -82,6 +88,9 @@ impl Default for GripLimitCalibration {
             boost_linear_gain: [1.5, 1.3, 1.1, 0.9, 0.75, 0.6, 0.5, 0.45],
             boost_quadratic_gain_per_nm: [1.2, 0.8, 0.4, 0.2, 0.1, 0.05, 0.04, 0.03],
             damping_nm_s_per_rad: [0.02, 0.05, 0.08, 0.1, 0.12, 0.14, 0.15, 0.16],
+            return_gain_nm_per_rad: [0.5, 2.0, 1.5, 1.0, 0.5, 0.3, 0.2, 0.2],
+            return_limit_nm: 2.0,
+            return_fade_torque_nm: 1.5,
         }
     }
 }
@@ -100,7 +109,8 @@ impl GripLimitCalibration {
             positive: release_band_mps2, release_rate_radps, transition_s, transfer_decay_s;
             breakpoints: speed_breakpoints_mps;
             non_negative: boost_deadband_nm, boost_linear_gain, boost_quadratic_gain_per_nm,
-                damping_nm_s_per_rad;
+                damping_nm_s_per_rad, return_gain_nm_per_rad, return_limit_nm;
+            positive: return_fade_torque_nm;
         );
         Ok(())
     }
@@ -170,10 +180,12 @@ pub fn update(
 }
 
 /// The conventional assist: boost on the torsion-bar torque above the deadband, minus damping on
-/// the steering-wheel rate, Nm.
+/// the steering-wheel rate, plus an active return on the angle that fades out as the driver
+/// steers, Nm.
 pub fn conventional_assist_nm(
     cal: &GripLimitCalibration,
     torsion_bar_torque_nm: f64,
+    steering_wheel_angle_rad: f64,
     steering_wheel_rate_radps: f64,
     speed_mps: f64,
 ) -> f64 {
@@ -182,7 +194,12 @@ pub fn conventional_assist_nm(
     let k2 = at.interp(&cal.boost_quadratic_gain_per_nm);
     let c = at.interp(&cal.damping_nm_s_per_rad);
     let x = (libm::fabs(torsion_bar_torque_nm) - cal.boost_deadband_nm).max(0.0);
+    let fade = (1.0 - libm::fabs(torsion_bar_torque_nm) / cal.return_fade_torque_nm).max(0.0);
+    let ret = (-at.interp(&cal.return_gain_nm_per_rad) * steering_wheel_angle_rad)
+        .min(cal.return_limit_nm)
+        .max(-cal.return_limit_nm);
     libm::copysign(k1 * x + k2 * x * x, torsion_bar_torque_nm) - c * steering_wheel_rate_radps
+        + fade * ret
 }
 
 #[cfg(test)]
@@ -239,10 +256,14 @@ mod tests {
         let c = GripLimitCalibration::default();
         // 60 km/h (breakpoint 3): 0.9 x 2.5 + 0.2 x 2.5^2 = 3.5 Nm for 3 Nm, minus 0.1 x 1 rad/s.
         let v = c.speed_breakpoints_mps[3];
-        let a = conventional_assist_nm(&c, 3.0, 1.0, v);
+        // At 3 Nm the active return has faded out (beyond 1.5 Nm).
+        let a = conventional_assist_nm(&c, 3.0, 0.5, 1.0, v);
         assert!((a - (3.5 - 0.1)).abs() < 1e-12, "{a}");
-        assert!((conventional_assist_nm(&c, -3.0, 0.0, v) + 3.5).abs() < 1e-12);
-        assert_eq!(conventional_assist_nm(&c, 0.4, 0.0, v), 0.0);
+        assert!((conventional_assist_nm(&c, -3.0, 0.0, 0.0, v) + 3.5).abs() < 1e-12);
+        assert_eq!(conventional_assist_nm(&c, 0.4, 0.0, 0.0, v), 0.0);
+        // Below the deadband, the return only: 1 Nm/rad x 0.5 rad faded to (1 - 0.4 / 1.5).
+        let r = conventional_assist_nm(&c, 0.4, 0.5, 0.0, v);
+        assert!((r + 0.5 * (1.0 - 0.4 / 1.5)).abs() < 1e-12, "{r}");
     }
 
     #[test]
