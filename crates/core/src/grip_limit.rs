@@ -64,8 +64,9 @@ pub struct GripLimitCalibration {
 }
 
 impl Default for GripLimitCalibration {
-    /// The conventional assist is the simulator's baseline column EPS (`steerfeel-sim`,
-    /// `BaselineConfig::default`, at the same speeds): the car's assist before personalization.
+    /// The conventional assist is the simulator's baseline column EPS (`steerfeel-sim`'s
+    /// `BaselineConfig::default` takes these tables, at the same speeds): the car's assist before
+    /// personalization.
     /// The thresholds are assumed: engage where the grip check reads the tires saturated (its
     /// factor near zero: the lateral acceleration at most 0.7 of what the angle gives in the
     /// linear range, for about its 0.1 s filter time), release once they have gripped again for

@@ -414,6 +414,23 @@ fn snowy_road_does_not_wind_up_or_oscillate() {
     }
 }
 
+/// The normal style at 80 km/h on mu 0.3 under `hand` for `seconds`, with the grip-limit handover
+/// off and on (the default).
+fn without_and_with_handover(seconds: f64, hand: impl Fn(f64) -> Hand + Copy) -> (Log, Log) {
+    let mut calibration = Calibration::default();
+    calibration.grip_limit.enabled = false;
+    let [without, with] = [config_of(&calibration), config()].map(|cfg| {
+        run(
+            &cfg,
+            Style::Normal,
+            &mut Plant::new(80.0 / 3.6, 0.3),
+            seconds,
+            hand,
+        )
+    });
+    (without, with)
+}
+
 /// Held by an arm (40 Nm/rad about 150 deg) at 80 km/h on mu 0.3: far beyond grip. Without the
 /// grip-limit handover the position loop holds the wheel where the map puts it and the assist
 /// opposes the arm; with it (the default) the output is the conventional assist, which never
@@ -433,22 +450,7 @@ fn the_grip_limit_hands_over_to_a_conventional_assist() {
                 |m, (t, a)| if t * a < 0.0 { m.max(a.abs()) } else { m },
             )
     };
-    let mut calibration = Calibration::default();
-    calibration.grip_limit.enabled = false;
-    let without = run(
-        &config_of(&calibration),
-        Style::Normal,
-        &mut Plant::new(80.0 / 3.6, 0.3),
-        6.0,
-        hold,
-    );
-    let log = run(
-        &config(),
-        Style::Normal,
-        &mut Plant::new(80.0 / 3.6, 0.3),
-        6.0,
-        hold,
-    );
+    let (without, log) = without_and_with_handover(6.0, hold);
     let tail = log.t.len() - 3000;
     eprintln!(
         "assist opposing the driver: {:.2} Nm without the handover, {:.2} Nm with it; peak driver torque {:.2} / {:.2} Nm",
@@ -509,22 +511,7 @@ fn the_felt_torque_drops_past_the_grip_limit() {
         let end = t[t.len() - 1].abs();
         (log.t[k_peak], peak, end)
     };
-    let mut calibration = Calibration::default();
-    calibration.grip_limit.enabled = false;
-    let without = run(
-        &config_of(&calibration),
-        Style::Normal,
-        &mut Plant::new(80.0 / 3.6, 0.3),
-        9.0,
-        ramp,
-    );
-    let log = run(
-        &config(),
-        Style::Normal,
-        &mut Plant::new(80.0 / 3.6, 0.3),
-        9.0,
-        ramp,
-    );
+    let (without, log) = without_and_with_handover(9.0, ramp);
     let (t0, p0, e0) = drop_after_peak(&without);
     let (t1, p1, e1) = drop_after_peak(&log);
     eprintln!(

@@ -28,16 +28,19 @@ pub struct BaselineConfig {
 impl Default for BaselineConfig {
     /// A typical column-EPS calibration: parking effort about 4-5 Nm against 30 Nm unassisted,
     /// about 2.5 Nm at 0.1 g on-center at 100 km/h.
+    /// The tables are those of the core's conventional assist at the grip limit
+    /// (`steerfeel_core::grip_limit::GripLimitCalibration::default`), one source for both.
     fn default() -> Self {
+        let c = steerfeel_core::grip_limit::GripLimitCalibration::default();
         BaselineConfig {
             speeds_kph: [0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0],
-            boost_deadband_nm: 0.5,
-            boost_linear_gain: [1.5, 1.3, 1.1, 0.9, 0.75, 0.6, 0.5, 0.45],
-            boost_quadratic_gain_per_nm: [1.2, 0.8, 0.4, 0.2, 0.1, 0.05, 0.04, 0.03],
-            damping_nm_s_per_rad: [0.02, 0.05, 0.08, 0.1, 0.12, 0.14, 0.15, 0.16],
-            return_gain_nm_per_rad: [0.5, 2.0, 1.5, 1.0, 0.5, 0.3, 0.2, 0.2],
-            return_limit_nm: 2.0,
-            return_fade_torque_nm: 1.5,
+            boost_deadband_nm: c.boost_deadband_nm,
+            boost_linear_gain: c.boost_linear_gain,
+            boost_quadratic_gain_per_nm: c.boost_quadratic_gain_per_nm,
+            damping_nm_s_per_rad: c.damping_nm_s_per_rad,
+            return_gain_nm_per_rad: c.return_gain_nm_per_rad,
+            return_limit_nm: c.return_limit_nm,
+            return_fade_torque_nm: c.return_fade_torque_nm,
         }
     }
 }
