@@ -83,7 +83,7 @@ fn train_and_recognize_a_simulated_population() {
     assert!(r["held_out_accuracy"].as_f64().unwrap() >= 0.9);
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&model).unwrap()).unwrap();
-    assert_eq!(m["format_version"], 1);
+    assert_eq!(m["format_version"], 2);
     // Same logs and seed: same model bytes.
     let model2 = d.join("model2.json");
     assert!(train(&pop, &model2, None).status.success());
@@ -262,21 +262,22 @@ fn bad_logs_and_models(d: &Path, model: &Path, good_log: &Path) {
     // Models of the wrong version or shape.
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(model).unwrap()).unwrap();
-    let mut v2 = m.clone();
-    v2["format_version"] = 2.into();
-    let p = d.join("v2.json");
-    std::fs::write(&p, v2.to_string()).unwrap();
+    // A format-1 model, from before the speed-choice features: refused by version, not by shape.
+    let mut v1 = m.clone();
+    v1["format_version"] = 1.into();
+    let p = d.join("v1.json");
+    std::fs::write(&p, v1.to_string()).unwrap();
     let o = recognize(&p, &["--log", s(good_log)]);
-    fails_with(&o, &["v2.json", "format version 2", "version 1"]);
+    fails_with(&o, &["v1.json", "format version 1", "version 2"]);
     let mut shape = m.clone();
     shape["network"]["hidden_bias"] = serde_json::json!([0.0, 1.0]);
     let p = d.join("shape.json");
     std::fs::write(&p, shape.to_string()).unwrap();
     let o = recognize(&p, &["--log", s(good_log)]);
     fails_with(&o, &["shape.json", "network.hidden_bias", "10"]);
-    // A curve-feature model (the default) without its normalization, or with a row of the
+    // A driver-feature model (the default) without its normalization, or with a row of the
     // wrong length in it.
-    assert_eq!(m["features"], "curve");
+    assert_eq!(m["features"], "driver");
     let mut bare = m.clone();
     bare.as_object_mut().unwrap().remove("normalization");
     let p = d.join("bare.json");

@@ -119,14 +119,14 @@ fn quick_demo_writes_a_complete_consistent_report() {
         Some(s["seed"].as_u64().unwrap() + 1)
     );
     assert_eq!(
-        f(&s, "/recognition_over_seeds/seeds/0/curve_once_vs_truth"),
+        f(&s, "/recognition_over_seeds/seeds/0/driver_once_vs_truth"),
         f(&s, "/online/accuracy_vs_truth")
     );
     for (i, r) in seeds.iter().enumerate() {
         for k in [
-            "curve_once_vs_truth",
-            "curve_once_vs_fcm",
-            "curve_continuous_vs_truth",
+            "driver_once_vs_truth",
+            "driver_once_vs_fcm",
+            "driver_continuous_vs_truth",
             "paper_once_vs_truth",
             "paper_continuous_vs_truth",
         ] {
@@ -136,10 +136,10 @@ fn quick_demo_writes_a_complete_consistent_report() {
     }
     let mean: f64 = seeds
         .iter()
-        .map(|r| r["curve_once_vs_truth"].as_f64().unwrap())
+        .map(|r| r["driver_once_vs_truth"].as_f64().unwrap())
         .sum::<f64>()
         / 2.0;
-    assert!((f(&s, "/recognition_over_seeds/mean_curve_once_vs_truth") - mean).abs() < 1e-12);
+    assert!((f(&s, "/recognition_over_seeds/mean_driver_once_vs_truth") - mean).abs() < 1e-12);
     // Measured margins: --quick measures the PID loop, 4 hand conditions x 2 speeds.
     let mm = &s["measured_margins"];
     let rows = mm["rows"].as_array().expect("rows");

@@ -53,7 +53,7 @@ pub fn train_offline(runs: &[DriverRun], seed: u64) -> Result<Offline, DemoError
     let samples = training_samples(runs, &options.segmentation);
     let (model, mut report) = train(&samples, &options)?;
     report.drivers = runs.len();
-    // What training screened and clustered: the pipeline's input (curve-normalized by default).
+    // What training screened and clustered: the pipeline's input (the driver set by default).
     let all: Vec<_> = samples
         .iter()
         .map(|s| model.input_features(&s.features))
@@ -120,20 +120,20 @@ pub fn recognize_online(model: &Model, runs: &[DriverRun]) -> Online {
     }
 }
 
-/// One seed's recognition: trained on one population, scored on new drivers, with the
-/// curve-normalized features (the default) and the paper's, one-shot and continuous.
+/// One seed's recognition: trained on one population, scored on new drivers, with the default
+/// driver features and the paper's, one-shot and continuous.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SeedRecognition {
     /// Seed of the training population.
     pub training_seed: u64,
     /// Seed of the new drivers.
     pub new_driver_seed: u64,
-    /// Curve features, one-shot, against the latent style.
-    pub curve_once_vs_truth: f64,
-    /// Curve features, one-shot, against the FCM label of the deciding event.
-    pub curve_once_vs_fcm: f64,
-    /// Curve features, continuous, against the latent style.
-    pub curve_continuous_vs_truth: f64,
+    /// Driver features (the default), one-shot, against the latent style.
+    pub driver_once_vs_truth: f64,
+    /// Driver features, one-shot, against the FCM label of the deciding event.
+    pub driver_once_vs_fcm: f64,
+    /// Driver features, continuous, against the latent style.
+    pub driver_continuous_vs_truth: f64,
     /// The paper's features, one-shot, against the latent style.
     pub paper_once_vs_truth: f64,
     /// The paper's features, continuous, against the latent style.
@@ -157,15 +157,15 @@ pub fn recognize_seed(
         let samples = training_samples(training, &options.segmentation);
         Ok(train(&samples, &options)?.0)
     };
-    let curve = model(FeatureSet::Curve)?;
+    let driver = model(FeatureSet::Driver)?;
     let paper = model(FeatureSet::Paper)?;
-    let once = score_runs(&curve, new, RecognizerMode::Once);
+    let once = score_runs(&driver, new, RecognizerMode::Once);
     Ok(SeedRecognition {
         training_seed,
         new_driver_seed,
-        curve_once_vs_truth: once.accuracy_vs_truth,
-        curve_once_vs_fcm: once.accuracy_vs_fcm,
-        curve_continuous_vs_truth: score_runs(&curve, new, RecognizerMode::Continuous)
+        driver_once_vs_truth: once.accuracy_vs_truth,
+        driver_once_vs_fcm: once.accuracy_vs_fcm,
+        driver_continuous_vs_truth: score_runs(&driver, new, RecognizerMode::Continuous)
             .accuracy_vs_truth,
         paper_once_vs_truth: score_runs(&paper, new, RecognizerMode::Once).accuracy_vs_truth,
         paper_continuous_vs_truth: score_runs(&paper, new, RecognizerMode::Continuous)

@@ -86,7 +86,9 @@ fn bench(c: &mut Criterion) {
     group.finish();
     // One event's classification (scaling, projection, 3-10-3 network), run once per event.
     let cfg = model.recognizer_config(RecognizerMode::Continuous);
-    let features = [0.5, 1.0, 0.3, 0.9, 1.5, 2.5, 0.1, 0.2, 1.2, 2.0];
+    let features = [
+        0.5, 1.0, 0.3, 0.9, 1.5, 2.5, 0.1, 0.2, 1.2, 2.0, 25.0, 2.0, 1.5,
+    ];
     c.bench_function("recognizer/classify_one_event", |b| {
         b.iter(|| steerfeel_core::recognizer::classify(&cfg, black_box(&features)))
     });

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use steerfeel_core::recognizer::{
     ContinuousConfig, FeatureNormalization, FeatureVector, NetworkWeights, RecognizerConfig,
     RecognizerMode, SegmentationConfig, FEATURE_NAMES, N_COMPONENTS, N_FEATURES, N_HIDDEN,
-    N_STYLES,
+    N_STYLES, N_TABLE1_FEATURES,
 };
 use steerfeel_core::Style;
 
@@ -18,7 +18,10 @@ use crate::normalize::NormalizationParams;
 use crate::scaler::MinMaxScaler;
 
 /// The artifact format this build writes and reads.
-pub const MODEL_FORMAT_VERSION: u32 = 1;
+///
+/// 2 since the speed-choice features (13 features; format 1 held Table 1's ten): a format-1 file
+/// is refused with its version named, and `steerfeel train` writes a new one.
+pub const MODEL_FORMAT_VERSION: u32 = 2;
 
 /// Where the projection came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -40,6 +43,11 @@ pub enum FeatureSet {
     /// Table 1 features normalized against the training population on a curve of the event's
     /// radius (`steerfeel_core::recognizer::FeatureNormalization`).
     Curve,
+    /// The default: the curve-normalized features that see the driver rather than the road,
+    /// chosen by their effect size of latent style ([`FeatureSet::DRIVER_FEATURES`], the
+    /// style README): the steering rate (mean and peak), the peak torque and the three
+    /// speed-choice features.
+    Driver,
 }
 
 impl FeatureSet {
@@ -48,7 +56,30 @@ impl FeatureSet {
         match self {
             FeatureSet::Paper => "paper",
             FeatureSet::Curve => "curve",
+            FeatureSet::Driver => "driver",
         }
+    }
+
+    /// Indices (into `FEATURE_NAMES`) of [`FeatureSet::Driver`]'s features. Chosen on the
+    /// exploration populations (seeds 11-13, not the test seeds): in order of eta^2 after curve
+    /// normalization, each feature with a large effect (eta^2 >= 0.14, Cohen's "large") that is
+    /// not nearly a copy (|r| >= 0.9) of one kept before it. The Table 1 features of lateral
+    /// acceleration, yaw rate, angle x speed and torque all correlate at 0.9-0.99 after
+    /// normalization: they measure one thing, the driver's curve speed, and are kept once.
+    pub const DRIVER_FEATURES: [usize; 6] = [2, 3, 9, 10, 11, 12];
+
+    /// Whether the pipeline uses feature `k`; the others are held at zero, so they carry no
+    /// variance and get zero projection rows.
+    pub fn uses(self, k: usize) -> bool {
+        match self {
+            FeatureSet::Paper | FeatureSet::Curve => k < N_TABLE1_FEATURES,
+            FeatureSet::Driver => Self::DRIVER_FEATURES.contains(&k),
+        }
+    }
+
+    /// Whether the features are curve-normalized.
+    pub const fn normalized(self) -> bool {
+        matches!(self, FeatureSet::Curve | FeatureSet::Driver)
     }
 }
 
@@ -96,6 +127,12 @@ pub struct Thresholds {
     pub off_threshold_rad: f64,
     /// Minimum event span (s).
     pub min_duration_s: f64,
+    /// Exit window after an event (s), for its exit acceleration.
+    #[serde(default = "default_exit_window")]
+    pub exit_window_s: f64,
+    /// Time constant of the speed derivative (s).
+    #[serde(default = "default_accel_time_constant")]
+    pub accel_time_constant_s: f64,
     /// Continuous mode: weight of the evidence so far at each new event (absent in older
     /// files, which held the earlier vote rule: the default).
     #[serde(default = "default_forgetting")]
@@ -106,6 +143,14 @@ pub struct Thresholds {
     /// Continuous mode: floor under each probability before its log.
     #[serde(default = "default_probability_floor")]
     pub continuous_probability_floor: f64,
+}
+
+fn default_exit_window() -> f64 {
+    SegmentationConfig::default().exit_window_s
+}
+
+fn default_accel_time_constant() -> f64 {
+    SegmentationConfig::default().accel_time_constant_s
 }
 
 fn default_forgetting() -> f64 {
@@ -127,6 +172,8 @@ impl Thresholds {
             on_threshold_rad: seg.on_threshold_rad,
             off_threshold_rad: seg.off_threshold_rad,
             min_duration_s: seg.min_duration_s,
+            exit_window_s: seg.exit_window_s,
+            accel_time_constant_s: seg.accel_time_constant_s,
             continuous_forgetting: cont.forgetting,
             continuous_switch_margin: cont.switch_margin,
             continuous_probability_floor: cont.probability_floor,
@@ -139,6 +186,8 @@ impl Thresholds {
             on_threshold_rad: self.on_threshold_rad,
             off_threshold_rad: self.off_threshold_rad,
             min_duration_s: self.min_duration_s,
+            exit_window_s: self.exit_window_s,
+            accel_time_constant_s: self.accel_time_constant_s,
         }
     }
 }
@@ -255,23 +304,23 @@ impl Model {
                 format!("expected {styles:?}"),
             ));
         }
-        match (self.features, &self.normalization) {
-            (FeatureSet::Paper, None) => {}
-            (FeatureSet::Paper, Some(_)) => {
+        match (self.features.normalized(), &self.normalization) {
+            (false, None) => {}
+            (false, Some(_)) => {
                 return Err(shape_err(
                     origin,
                     "normalization",
                     "present, but `features` is `paper`".into(),
                 ))
             }
-            (FeatureSet::Curve, None) => {
+            (true, None) => {
                 return Err(shape_err(
                     origin,
                     "normalization",
-                    "missing, but `features` is `curve`".into(),
+                    format!("missing, but `features` is `{}`", self.features.name()),
                 ))
             }
-            (FeatureSet::Curve, Some(n)) => {
+            (true, Some(n)) => {
                 check_vec(
                     origin,
                     "normalization.log_radius_range",

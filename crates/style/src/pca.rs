@@ -6,7 +6,7 @@
 
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::Serialize;
-use steerfeel_core::recognizer::{FeatureVector, N_COMPONENTS, N_FEATURES};
+use steerfeel_core::recognizer::{FeatureVector, N_COMPONENTS, N_FEATURES, N_TABLE1_FEATURES};
 
 use crate::error::StyleError;
 
@@ -120,12 +120,21 @@ pub fn project(
     y
 }
 
+/// The paper's printed projection matrix (§2.2, Y = Z P) as the pipeline uses it: its ten rows
+/// for the Table 1 features, then zero rows for the speed-choice features, which the paper does
+/// not have.
+pub fn paper_projection() -> [[f64; N_COMPONENTS]; N_FEATURES] {
+    let mut p = [[0.0; N_COMPONENTS]; N_FEATURES];
+    p[..N_TABLE1_FEATURES].copy_from_slice(&PAPER_PROJECTION);
+    p
+}
+
 /// The paper's printed 10 x 3 projection matrix (§2.2, Y = Z P), rows in our feature order.
 ///
 /// The paper does not say which feature is Z1..Z10; we assume Table 1's order read as (mean, max)
 /// pairs, which is [`steerfeel_core::recognizer::FEATURE_NAMES`]. It is applied to min-max scaled
 /// features without centring, as printed.
-pub const PAPER_PROJECTION: [[f64; N_COMPONENTS]; N_FEATURES] = [
+pub const PAPER_PROJECTION: [[f64; N_COMPONENTS]; N_TABLE1_FEATURES] = [
     [0.3553, 0.3584, 0.3273],
     [0.2748, 0.0173, 0.0702],
     [0.3028, 0.4721, 0.2182],

@@ -17,9 +17,22 @@
 //! 5. `mean_lateral_accel_mps2` = mean |a_y|               6. `max_lateral_accel_mps2`
 //! 7. `mean_yaw_rate_radps` = mean |r|                     8. `max_yaw_rate_radps`
 //! 9. `mean_torque_nm` = mean |T|                          10. `max_torque_nm`
+//!
+//! and the speed choice around it, with `a` the filtered speed derivative (`SpeedDerivative`,
+//! run over the whole log), `c_prev` the previous kept event's closing sample (the log's first
+//! sample for the first event), `o` and `c` this event's opening and closing samples, and `x`
+//! the end of its exit window (the first sample after `c` later than the event's last sample
+//! plus `exit_window_s`, or the next opening sample, whichever is first; the event is dropped if
+//! the log ends first):
+//! 11. `approach_speed_max_mps` = max v over [c_prev, o]
+//! 12. `approach_decel_max_mps2` = max -a over [c_prev, c)
+//! 13. `exit_accel_max_mps2` = max a over [o, x)
 
 use serde::{Deserialize, Serialize};
-use steerfeel_core::recognizer::{FeatureVector, RecognizerInput, SegmentationConfig, N_FEATURES};
+use steerfeel_core::recognizer::{
+    FeatureVector, RecognizerInput, SegmentationConfig, SpeedDerivative, N_FEATURES, N_SIGNALS,
+    N_TABLE1_FEATURES,
+};
 
 /// One steering event found offline.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -30,11 +43,11 @@ pub struct Event {
     pub end_time_s: f64,
     /// Number of samples.
     pub samples: usize,
-    /// Table 1 features in `FEATURE_NAMES` order.
+    /// Features in `FEATURE_NAMES` order.
     pub features: FeatureVector,
 }
 
-fn magnitudes(s: &RecognizerInput) -> [f64; 5] {
+fn magnitudes(s: &RecognizerInput) -> [f64; N_SIGNALS] {
     [
         s.steering_wheel_angle_rad.abs() * s.speed_mps.abs(),
         s.steering_wheel_rate_radps.abs(),
@@ -44,20 +57,22 @@ fn magnitudes(s: &RecognizerInput) -> [f64; 5] {
     ]
 }
 
-fn features_of(samples: &[RecognizerInput]) -> FeatureVector {
-    let mut f = [0.0; N_FEATURES];
+fn table1_of(samples: &[RecognizerInput], f: &mut FeatureVector) {
     let n = samples.len() as f64;
-    for k in 0..5 {
+    for k in 0..N_SIGNALS {
         let values = samples.iter().map(|s| magnitudes(s)[k]);
         f[2 * k] = values.clone().sum::<f64>() / n;
         f[2 * k + 1] = values.fold(0.0, f64::max);
     }
-    f
 }
 
-/// All complete events of a log, in time order.
-pub fn segment_events(samples: &[RecognizerInput], seg: &SegmentationConfig) -> Vec<Event> {
-    let mut events = Vec::new();
+fn max_of(values: impl Iterator<Item = f64>) -> f64 {
+    values.fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// The opening and closing sample indices of every closed event (kept or not), in time order.
+fn spans(samples: &[RecognizerInput], seg: &SegmentationConfig) -> Vec<(usize, usize)> {
+    let mut spans = Vec::new();
     let mut i = 0;
     while i < samples.len() {
         if samples[i].steering_wheel_angle_rad.abs() <= seg.on_threshold_rad {
@@ -74,18 +89,52 @@ pub fn segment_events(samples: &[RecognizerInput], seg: &SegmentationConfig) -> 
         if end == samples.len() {
             break; // still open when the log ends
         }
-        let run = &samples[start..end];
-        let span = run[run.len() - 1].time_s - run[0].time_s;
-        if span >= seg.min_duration_s {
-            events.push(Event {
-                start_time_s: run[0].time_s,
-                end_time_s: run[run.len() - 1].time_s,
-                samples: run.len(),
-                features: features_of(run),
-            });
-        }
+        spans.push((start, end));
         // The closing sample is below the off threshold, so it cannot open the next event.
         i = end + 1;
+    }
+    spans
+}
+
+/// All complete events of a log, in time order.
+pub fn segment_events(samples: &[RecognizerInput], seg: &SegmentationConfig) -> Vec<Event> {
+    let mut derivative = SpeedDerivative::new();
+    let accel: Vec<f64> = samples
+        .iter()
+        .map(|s| derivative.update(s.time_s, s.speed_mps.abs(), seg.accel_time_constant_s))
+        .collect();
+    let spans = spans(samples, seg);
+    let mut events = Vec::new();
+    let mut approach_start = 0;
+    for (j, &(open, close)) in spans.iter().enumerate() {
+        let span = samples[close - 1].time_s - samples[open].time_s;
+        if span < seg.min_duration_s {
+            continue;
+        }
+        let next_open = spans.get(j + 1).map_or(samples.len(), |&(o, _)| o);
+        let window_end_s = samples[close - 1].time_s + seg.exit_window_s;
+        let Some(exit_end) = (close + 1..next_open.min(samples.len()))
+            .find(|&i| samples[i].time_s > window_end_s)
+            .or((next_open < samples.len()).then_some(next_open))
+        else {
+            break; // still in its exit window when the log ends
+        };
+        let mut features = [0.0; N_FEATURES];
+        table1_of(&samples[open..close], &mut features);
+        features[N_TABLE1_FEATURES] = max_of(
+            samples[approach_start..=open]
+                .iter()
+                .map(|s| s.speed_mps.abs()),
+        );
+        features[N_TABLE1_FEATURES + 1] = max_of(accel[approach_start..close].iter().map(|a| -a));
+        features[N_TABLE1_FEATURES + 2] = max_of(accel[open..exit_end].iter().copied());
+        events.push(Event {
+            start_time_s: samples[open].time_s,
+            end_time_s: samples[close - 1].time_s,
+            samples: close - open,
+            features,
+        });
+        approach_start = close;
     }
     events
 }

@@ -144,11 +144,14 @@ pub fn train_text(r: &TrainReport) -> String {
     ));
     s.push_str(&format!("features: {}\n", r.options.features.name()));
     if let Some(effects) = &r.style_effect_sizes {
-        s.push_str("effect size of the latent style (one-way ANOVA eta^2), Table 1 value -> clustered value:\n");
+        s.push_str("effect size of the latent style (one-way ANOVA eta^2), as measured -> curve-normalized (the same with `paper`):\n");
         for e in effects {
             s.push_str(&format!(
-                "  {:<26} {:.3} -> {:.3}\n",
-                e.feature, e.eta_squared_raw, e.eta_squared
+                "  {:<26} {:.3} -> {:.3}{}\n",
+                e.feature,
+                e.eta_squared_raw,
+                e.eta_squared,
+                if e.used { "" } else { "  (not used)" }
             ));
         }
     }

@@ -17,7 +17,7 @@ use crate::model::{
     MODEL_FORMAT_VERSION,
 };
 use crate::normalize::{eta_squared, fit_normalization};
-use crate::pca::{project, Pca, PAPER_PROJECTION};
+use crate::pca::{paper_projection, project, Pca};
 use crate::rng::SplitMix64;
 use crate::scaler::MinMaxScaler;
 use crate::screening::screen_outliers;
@@ -26,7 +26,7 @@ use crate::{argmax_style, StyleCounts};
 /// One training event.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrainingSample {
-    /// Table 1 features.
+    /// Event features (Table 1 and the speed choice).
     pub features: FeatureVector,
     /// The driver it came from, if known.
     pub driver: Option<String>,
@@ -43,7 +43,8 @@ pub struct TrainOptions {
     /// Continuous-mode rule stored in the model.
     #[serde(skip)]
     pub continuous: ContinuousConfig,
-    /// The features the pipeline clusters: curve-normalized (default) or the paper's Table 1.
+    /// The features the pipeline clusters: the driver set (default), all ten Table 1 features
+    /// curve-normalized, or the paper's Table 1 as measured.
     pub features: FeatureSet,
     /// Tukey fence multiplier k for outlier screening (default 1.5, Tukey's inner fence).
     pub outlier_iqr_k: f64,
@@ -68,7 +69,7 @@ impl Default for TrainOptions {
         TrainOptions {
             segmentation: SegmentationConfig::default(),
             continuous: ContinuousConfig::default(),
-            features: FeatureSet::Curve,
+            features: FeatureSet::Driver,
             outlier_iqr_k: 1.5,
             projection: ProjectionSource::Pca,
             fuzzifier_m: 2.0,
@@ -148,11 +149,13 @@ pub struct TrainReport {
 /// One feature's effect size.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FeatureEffect {
-    /// Table 1 name.
+    /// Feature name.
     pub feature: String,
-    /// eta^2 of the latent style on the Table 1 value.
+    /// Whether the pipeline uses it (the others are held at zero).
+    pub used: bool,
+    /// eta^2 of the latent style on the value as measured.
     pub eta_squared_raw: f64,
-    /// eta^2 on the value the pipeline clusters (after curve normalization, if on).
+    /// eta^2 on the value after the set's curve normalization (the measured value without it).
     pub eta_squared: f64,
 }
 
@@ -196,19 +199,24 @@ pub fn train(
             found: samples.len(),
         });
     }
-    // 0. Curve normalization: each feature against the population on a curve of that radius.
-    let table1: Vec<FeatureVector> = samples.iter().map(|s| s.features).collect();
-    let normalization = match options.features {
-        FeatureSet::Paper => None,
-        FeatureSet::Curve => Some(fit_normalization(&table1)),
-    };
-    let all: Vec<FeatureVector> = match &normalization {
-        None => table1.clone(),
+    // 0. Curve normalization: each feature against the population on a curve of that radius;
+    //    then the features the set does not use are held at zero.
+    let measured: Vec<FeatureVector> = samples.iter().map(|s| s.features).collect();
+    let normalization = options
+        .features
+        .normalized()
+        .then(|| fit_normalization(&measured));
+    let normalized: Vec<FeatureVector> = match &normalization {
+        None => measured.clone(),
         Some(n) => {
             let core = n.to_core();
-            table1.iter().map(|f| core.apply(f)).collect()
+            measured.iter().map(|f| core.apply(f)).collect()
         }
     };
+    let all: Vec<FeatureVector> = normalized
+        .iter()
+        .map(|f| std::array::from_fn(|k| if options.features.uses(k) { f[k] } else { 0.0 }))
+        .collect();
     // 1. Screening.
     let screening = screen_outliers(&all, options.outlier_iqr_k);
     let kept: Vec<&TrainingSample> = screening.kept.iter().map(|&i| &samples[i]).collect();
@@ -229,8 +237,9 @@ pub fn train(
                 };
                 FeatureEffect {
                     feature: FEATURE_NAMES[k].to_string(),
-                    eta_squared_raw: eta_squared(&column(&table1), &truths),
-                    eta_squared: eta_squared(&column(&all), &truths),
+                    used: options.features.uses(k),
+                    eta_squared_raw: eta_squared(&column(&measured), &truths),
+                    eta_squared: eta_squared(&column(&normalized), &truths),
                 }
             })
             .collect()
@@ -240,10 +249,17 @@ pub fn train(
     let scaled: Vec<FeatureVector> = raw.iter().map(|r| scaler.transform(r)).collect();
     // 3. Projection. The PCA is fitted either way: it reports the variance structure.
     let pca = Pca::fit(&scaled)?;
-    let (mean, matrix) = match options.projection {
+    let (mean, mut matrix) = match options.projection {
         ProjectionSource::Pca => (pca.mean, pca.projection()),
-        ProjectionSource::Paper => ([0.0; N_FEATURES], PAPER_PROJECTION),
+        ProjectionSource::Paper => ([0.0; N_FEATURES], paper_projection()),
     };
+    // An unused feature is constant, so its loadings are zero up to rounding: make them exact,
+    // so the online recognizer ignores what it measures there.
+    for (k, row) in matrix.iter_mut().enumerate() {
+        if !options.features.uses(k) {
+            *row = [0.0; N_COMPONENTS];
+        }
+    }
     let projected: Vec<[f64; N_COMPONENTS]> =
         scaled.iter().map(|z| project(z, &mean, &matrix)).collect();
     let retained = match options.projection {

@@ -12,6 +12,7 @@ mod common;
 use std::path::Path;
 use std::process::Command;
 
+use steerfeel_core::recognizer::N_FEATURES;
 use steerfeel_style::fcm::{fcm, random_memberships};
 use steerfeel_style::pca::{project, Pca};
 use steerfeel_style::scaler::MinMaxScaler;
@@ -53,8 +54,8 @@ fn floats(v: &serde_json::Value) -> Vec<f64> {
         .collect()
 }
 
-fn scaled_data() -> Vec<[f64; 10]> {
-    let raw: Vec<[f64; 10]> = common::synthetic_features([40, 80, 40], 5)
+fn scaled_data() -> Vec<[f64; N_FEATURES]> {
+    let raw: Vec<[f64; N_FEATURES]> = common::synthetic_features([40, 80, 40], 5)
         .into_iter()
         .map(|s| s.features)
         .collect();
@@ -62,18 +63,20 @@ fn scaled_data() -> Vec<[f64; 10]> {
     raw.iter().map(|r| scaler.transform(r)).collect()
 }
 
-/// 10D data with well-separated variance directions: latent normals with standard deviations
+/// 13D data with well-separated variance directions: latent normals with standard deviations
 /// 1, 0.6, 0.35, ... mixed by a random matrix, so every principal axis is well defined.
-fn structured_data(n: usize) -> Vec<[f64; 10]> {
+fn structured_data(n: usize) -> Vec<[f64; N_FEATURES]> {
     let mut rng = steerfeel_style::rng::SplitMix64::new(23);
-    let sd = [1.0, 0.6, 0.35, 0.2, 0.12, 0.08, 0.05, 0.03, 0.02, 0.01];
-    let mix: Vec<[f64; 10]> = (0..10)
+    let sd = [
+        1.0, 0.6, 0.35, 0.2, 0.12, 0.08, 0.05, 0.03, 0.02, 0.01, 0.007, 0.005, 0.003,
+    ];
+    let mix: Vec<[f64; N_FEATURES]> = (0..N_FEATURES)
         .map(|_| std::array::from_fn(|_| rng.normal()))
         .collect();
     (0..n)
         .map(|_| {
-            let z: [f64; 10] = std::array::from_fn(|k| sd[k] * rng.normal());
-            std::array::from_fn(|j| (0..10).map(|k| mix[j][k] * z[k]).sum::<f64>())
+            let z: [f64; N_FEATURES] = std::array::from_fn(|k| sd[k] * rng.normal());
+            std::array::from_fn(|j| (0..N_FEATURES).map(|k| mix[j][k] * z[k]).sum::<f64>())
         })
         .collect()
 }
@@ -92,10 +95,10 @@ fn pca_matches_scikit_learn() {
     write_rows(&input, &data);
     let reference = run(&python, "pca_ref.py", &[&input], &[]);
     let ours = Pca::fit(&data).expect("fits");
-    // Explained variance (n - 1 denominator) and its ratio: relative 1e-9 for all ten axes.
+    // Explained variance (n - 1 denominator) and its ratio: relative 1e-9 for every axis.
     let ev = floats(&reference["explained_variance"]);
     let evr = floats(&reference["explained_variance_ratio"]);
-    for k in 0..10 {
+    for k in 0..N_FEATURES {
         assert!(
             (ours.explained_variance[k] - ev[k]).abs() <= 1e-9 * ev[0],
             "variance {k}: {} vs {}",
@@ -122,7 +125,7 @@ fn pca_matches_scikit_learn() {
             .map(|(a, b)| a * b)
             .sum();
         let sign = dot.signum();
-        for j in 0..10 {
+        for j in 0..N_FEATURES {
             assert!(
                 (ours.components[k][j] - sign * theirs[j]).abs() < 1e-7,
                 "component {k} loading {j}"
@@ -130,7 +133,7 @@ fn pca_matches_scikit_learn() {
         }
     }
     let mean = floats(&reference["mean"]);
-    for j in 0..10 {
+    for j in 0..N_FEATURES {
         assert!((ours.mean[j] - mean[j]).abs() < 1e-12);
     }
 }
@@ -229,7 +232,7 @@ fn curve_normalization_and_effect_size_match_numpy_and_scipy() {
         let style = Style::ALL[[0, 1, 1, 2][(i / 3) % 4]];
         let l = f64::ln(radius);
         let r = 0.15 + 0.05 * rng.uniform(0.0, 1.0);
-        let mut f = [0.0; 10];
+        let mut f = [0.0; N_FEATURES];
         f[0] = 3.0 - 0.4 * l
             + 0.02 * l * l
             + [0.5, 0.0, -0.4][style.index()]

@@ -147,7 +147,7 @@ fn model_json_round_trips_and_bad_artifacts_are_refused_by_name() {
             e,
             StyleError::ModelVersion {
                 found: 99,
-                expected: 1,
+                expected: 2,
                 ..
             }
         ),

@@ -9,7 +9,7 @@ use std::path::Path;
 use std::sync::OnceLock;
 
 use common::{draw_driver, write_log, write_population, Noise};
-use steerfeel_core::recognizer::{update, RecognizerMode, RecognizerState};
+use steerfeel_core::recognizer::{update, RecognizerMode, RecognizerState, N_FEATURES};
 use steerfeel_core::Style;
 use steerfeel_style::rng::SplitMix64;
 use steerfeel_style::{
@@ -17,13 +17,21 @@ use steerfeel_style::{
     FeatureSet, Model, PopulationScore, TrainOptions,
 };
 
-/// The training population (32 drivers, seed 1) and its model, built once for all tests.
+/// The training population (32 drivers, seed 1) and its model with the curve features, built
+/// once for all tests. The stand-in's drivers differ in curve speed and steering entry time only,
+/// and its speed jumps from one curve's value to the next: it has no braking or acceleration to
+/// show, so the default driver set's speed-choice features are not modelled here (the simulator's
+/// tests, `e2e_sim.rs` and `recognition_vs_truth.rs`, cover that set).
 fn trained() -> &'static (tempfile::TempDir, Model) {
     static TRAINED: OnceLock<(tempfile::TempDir, Model)> = OnceLock::new();
     TRAINED.get_or_init(|| {
         let dir = tempfile::tempdir().expect("tmp");
         write_population(dir.path(), 32, 1, Noise::default());
-        let (model, report) = train_from_dir(dir.path(), &TrainOptions::default()).expect("trains");
+        let options = TrainOptions {
+            features: FeatureSet::Curve,
+            ..TrainOptions::default()
+        };
+        let (model, report) = train_from_dir(dir.path(), &options).expect("trains");
         println!("{}", serde_json::to_string_pretty(&report).unwrap());
         assert_eq!(report.drivers, 32);
         // 11 curves per driver, each one event.
@@ -54,8 +62,15 @@ fn online_and_offline_segmentation_find_the_same_events() {
     for (a, b) in online.iter().zip(&offline) {
         assert_eq!(a.samples as usize, b.samples);
         assert_eq!(a.start_time_s, b.start_time_s);
-        for k in 0..10 {
-            assert!((a.features[k] - b.features[k]).abs() <= 1e-12 * b.features[k].abs().max(1.0));
+        // All thirteen: Table 1 and the speed choice around the event (approach speed,
+        // braking, exit acceleration), batch against streaming.
+        for k in 0..N_FEATURES {
+            assert!(
+                (a.features[k] - b.features[k]).abs() <= 1e-12 * b.features[k].abs().max(1.0),
+                "feature {k}: online {} offline {}",
+                a.features[k],
+                b.features[k]
+            );
         }
     }
 }

@@ -1,7 +1,8 @@
 //! Recognition scored against the drivers' latent style over several seeds (issue 11, "What it
 //! must show"): for each seed S, train on 28 drivers of `steerfeel population --seed S` and score
 //! 20 new drivers of seed S + 500, on the default (realistic) plant with the baseline EPS, with
-//! the curve-normalized features (the default) and with the paper's, on what the ECU measured
+//! the default driver features, with all ten Table 1 features curve-normalized and with the
+//! paper's, on what the ECU measured
 //! (`trace::recognizer_inputs`). The seeds were chosen before measuring and are not the ones the
 //! features were explored on (11-13).
 //!
@@ -34,6 +35,8 @@ struct Scores {
 
 struct SeedResult {
     seed: u64,
+    /// The default feature set.
+    driver: Scores,
     curve: Scores,
     paper: Scores,
 }
@@ -100,6 +103,7 @@ fn results() -> &'static Vec<SeedResult> {
                     .expect("drives");
                 let r = SeedResult {
                     seed,
+                    driver: scores(&train_runs, &new_runs, FeatureSet::Driver),
                     curve: scores(&train_runs, &new_runs, FeatureSet::Curve),
                     paper: scores(&train_runs, &new_runs, FeatureSet::Paper),
                 };
@@ -125,6 +129,7 @@ fn results() -> &'static Vec<SeedResult> {
                         s.report.fcm_agreement_with_truth.unwrap_or(f64::NAN),
                     );
                 };
+                line("driver", &r.driver);
                 line("curve", &r.curve);
                 line("paper", &r.paper);
                 r
@@ -139,24 +144,29 @@ fn mean(values: impl Iterator<Item = f64>) -> f64 {
 }
 
 #[test]
-fn the_curve_features_see_the_driver_better_than_the_papers() {
+fn the_default_features_see_the_driver_better_than_the_papers() {
     let r = results();
+    let driver = mean(r.iter().map(|s| s.driver.once.accuracy_vs_truth));
     let curve = mean(r.iter().map(|s| s.curve.once.accuracy_vs_truth));
     let paper = mean(r.iter().map(|s| s.paper.once.accuracy_vs_truth));
-    println!("mean one-shot vs truth: curve {curve:.3}, paper {paper:.3}");
+    println!("mean one-shot vs truth: driver {driver:.3}, curve {curve:.3}, paper {paper:.3}");
+    assert!(driver > paper, "driver {driver} vs paper {paper}");
     assert!(curve > paper, "curve {curve} vs paper {paper}");
     // The ceiling: the ideal classifier on the same drivers.
     for s in r {
-        let ideal = s.curve.once.accuracy_ideal_vs_truth.expect("ideal calls");
+        let ideal = s.driver.once.accuracy_ideal_vs_truth.expect("ideal calls");
         assert!(ideal >= 0.9, "seed {}: ideal {ideal}", s.seed);
     }
 }
 
 #[test]
-fn at_least_three_features_have_an_effect_size_of_at_least_0_3() {
+fn at_least_three_kept_features_have_an_effect_size_of_at_least_0_3() {
     for s in results() {
-        let effects = s.curve.report.style_effect_sizes.as_ref().expect("truth");
-        let strong: Vec<_> = effects.iter().filter(|e| e.eta_squared >= 0.3).collect();
+        let effects = s.driver.report.style_effect_sizes.as_ref().expect("truth");
+        let strong: Vec<_> = effects
+            .iter()
+            .filter(|e| e.used && e.eta_squared >= 0.3)
+            .collect();
         println!(
             "seed {}: eta^2 {:?}",
             s.seed,
@@ -177,10 +187,10 @@ fn continuous_mode_gains_with_the_events_seen() {
     let r = results();
     let first = mean(
         r.iter()
-            .map(|s| s.curve.continuous.accuracy_after_events[0].vs_truth),
+            .map(|s| s.driver.continuous.accuracy_after_events[0].vs_truth),
     );
     let all = mean(r.iter().map(|s| {
-        s.curve
+        s.driver
             .continuous
             .accuracy_after_events
             .last()
@@ -191,31 +201,32 @@ fn continuous_mode_gains_with_the_events_seen() {
     assert!(all >= first, "{first} -> {all}");
 }
 
-// Bar missed (issue 11) on one seed since the torque-aware driver became the default
-// (2026-12-18): one-shot against the FCM labels 0.95 / 0.85 / 1.00 / 1.00 / 1.00 on seeds 21-25
-// (seed 22 below 0.90); with the earlier servo driver 0.90-1.00 on every seed. Not loosened.
+// Bar missed (issue 11) on one seed: with the driver features (the default since 2026-12-22)
+// one-shot against the FCM labels 0.90 / 0.85 / 0.95 / 0.90 / 0.95 on seeds 21-25 (seed 22 below
+// 0.90); with the curve features 0.95 / 0.85 / 1.00 / 1.00 / 1.00 since the torque-aware driver
+// (2026-12-18), 0.90-1.00 on every seed with the earlier servo driver. Not loosened.
 #[test]
-#[ignore = "issue 11 bar missed: one-shot vs FCM 0.85 on seed 22 (bar 0.90) with the torque-aware driver; crates/style/README.md"]
+#[ignore = "issue 11 bar missed: one-shot vs FCM 0.85 on seed 22 (bar 0.90); crates/style/README.md"]
 fn one_shot_agrees_with_the_fcm_labels_on_every_seed() {
     // The paper's own bar (its 95 % was against FCM labels), issue 11: at least 0.90.
     for s in results() {
-        let a = s.curve.once.accuracy_vs_fcm;
+        let a = s.driver.once.accuracy_vs_fcm;
         assert!(a >= 0.90, "seed {}: vs FCM {a}", s.seed);
     }
 }
 
 // Bars missed (issue 11), measured on seeds 21-25 on the ECU's signals with the torque-aware
-// driver (the default since 2026-12-18): one-shot against truth mean 0.70 (0.50 / 0.60 / 0.80 /
-// 0.90 / 0.70; bars: mean 0.80, none below 0.65), continuous mean 0.84 (0.85 / 0.80 / 0.90 /
-// 0.95 / 0.70; bar 0.95). The paper's features: one-shot 0.59, continuous 0.62. The ideal
-// classifier: 1.00, 1.00, 1.00, 1.00, 0.95. (With the earlier servo driver: 0.74 and 0.86.)
-// Not loosened (crates/style/README.md).
+// driver and the driver features (the default since 2026-12-22): one-shot against truth mean
+// 0.74 (0.55 / 0.65 / 0.75 / 0.90 / 0.85; bars: mean 0.80, none below 0.65), continuous mean
+// 0.91 (0.75 / 0.95 / 1.00 / 0.95 / 0.90; bar 0.95). The curve features: 0.70 and 0.84; the
+// paper's: 0.59 and 0.62. The ideal classifier: 1.00, 1.00, 1.00, 1.00, 0.95. Not loosened
+// (crates/style/README.md).
 #[test]
-#[ignore = "issue 11 bars missed: one-shot vs truth mean 0.70 (bar 0.80), continuous 0.84 (bar 0.95); crates/style/README.md"]
+#[ignore = "issue 11 bars missed: one-shot vs truth mean 0.74 (bar 0.80), lowest 0.55 (bar 0.65), continuous 0.91 (bar 0.95); crates/style/README.md"]
 fn recognition_meets_the_issues_bars_against_truth() {
     let r = results();
     let mut missed = Vec::new();
-    let once: Vec<f64> = r.iter().map(|s| s.curve.once.accuracy_vs_truth).collect();
+    let once: Vec<f64> = r.iter().map(|s| s.driver.once.accuracy_vs_truth).collect();
     let m = mean(once.iter().copied());
     let lowest = once.iter().copied().fold(f64::INFINITY, f64::min);
     if m < 0.80 || lowest < 0.65 {
@@ -223,7 +234,7 @@ fn recognition_meets_the_issues_bars_against_truth() {
             "one-shot vs truth: mean {m:.3} (bar 0.80), lowest {lowest:.2} (bar 0.65)"
         ));
     }
-    let cont = mean(r.iter().map(|s| s.curve.continuous.accuracy_vs_truth));
+    let cont = mean(r.iter().map(|s| s.driver.continuous.accuracy_vs_truth));
     if cont < 0.95 {
         missed.push(format!("continuous vs truth: mean {cont:.3} (bar 0.95)"));
     }

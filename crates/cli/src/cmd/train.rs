@@ -35,9 +35,10 @@ pub struct TrainArgs {
     /// Seed of FCM's initial memberships, the held-out draw and the network.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Event features: Table 1 normalized against the population on a curve of the event's radius
-    /// (curve), or Table 1 as measured (paper).
-    #[arg(long, value_enum, default_value_t = FeaturesArg::Curve)]
+    /// Event features: the driver set (steering rate, peak torque and speed choice, normalized
+    /// against the population on a curve of the event's radius; the default), all ten Table 1
+    /// features normalized the same way (curve), or Table 1 as measured (paper).
+    #[arg(long, value_enum, default_value_t = FeaturesArg::Driver)]
     features: FeaturesArg,
     /// Projection to 3D: PCA fitted to the data, or the paper's printed matrix.
     #[arg(long, value_enum, default_value_t = ProjectionArg::Pca)]
@@ -60,7 +61,10 @@ pub struct TrainArgs {
 /// Feature choice on the command line.
 #[derive(Clone, Copy, ValueEnum)]
 pub enum FeaturesArg {
-    /// Table 1 normalized against the curve's radius (the default).
+    /// The default: curve-normalized steering rate, peak torque and the speed choice around
+    /// each curve (approach speed, braking, exit acceleration).
+    Driver,
+    /// All ten Table 1 features normalized against the curve's radius.
     Curve,
     /// The paper's Table 1 features as measured.
     Paper,
@@ -98,6 +102,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             .outlier_k
             .unwrap_or(TrainOptions::default().outlier_iqr_k),
         features: match args.features {
+            FeaturesArg::Driver => FeatureSet::Driver,
             FeaturesArg::Curve => FeatureSet::Curve,
             FeaturesArg::Paper => FeatureSet::Paper,
         },

@@ -35,6 +35,16 @@ pub struct SegmentationConfig {
     /// the corrections after a curve and weaves on a straight that cross the threshold last
     /// 0.2-1.5 s.
     pub min_duration_s: f64,
+    /// A kept event's exit window after its last sample (s), over which its exit acceleration
+    /// is read (`features` module docs); the event is classified when the window ends. Default
+    /// 6 s: a driver accelerates hardest just out of a curve, where its speed is furthest below
+    /// the straight-road speed it wants, and on the recognition course 6 s after the event
+    /// covers that at every style's acceleration.
+    pub exit_window_s: f64,
+    /// Time constant of the speed derivative's two low passes (s; `SpeedDerivative`). Default
+    /// 0.5 s: it smooths the bus's speed resolution and noise, and still follows a braking or
+    /// acceleration phase of a few seconds.
+    pub accel_time_constant_s: f64,
 }
 
 impl Default for SegmentationConfig {
@@ -43,6 +53,8 @@ impl Default for SegmentationConfig {
             on_threshold_rad: 10.0_f64.to_radians(),
             off_threshold_rad: 9.0_f64.to_radians(),
             min_duration_s: 2.0,
+            exit_window_s: 6.0,
+            accel_time_constant_s: 0.5,
         }
     }
 }
@@ -157,6 +169,18 @@ impl RecognizerConfig {
         }
         if s.min_duration_s < 0.0 {
             return Err(OutOfRange("segmentation.min_duration_s"));
+        }
+        if !s.exit_window_s.is_finite() {
+            return Err(NonFinite("segmentation.exit_window_s"));
+        }
+        if s.exit_window_s < 0.0 {
+            return Err(OutOfRange("segmentation.exit_window_s"));
+        }
+        if !s.accel_time_constant_s.is_finite() {
+            return Err(NonFinite("segmentation.accel_time_constant_s"));
+        }
+        if s.accel_time_constant_s <= 0.0 {
+            return Err(OutOfRange("segmentation.accel_time_constant_s"));
         }
         let c = &self.continuous;
         if !c.forgetting.is_finite() {

@@ -1,4 +1,5 @@
-//! Online driving-style recognizer (paper §2.3): running max and mean over a steering event,
+//! Online driving-style recognizer (paper §2.3): running max and mean over a steering event and
+//! the driver's speed choice around it,
 //! optionally normalized against the curve's radius ([`FeatureNormalization`]), min-max scaling,
 //! PCA projection, 3-10-3 network, argmax. Allocation-free.
 //!
@@ -16,6 +17,7 @@ mod config;
 mod decision;
 mod event;
 mod features;
+mod longitudinal;
 mod network;
 mod normalization;
 mod update;
@@ -27,8 +29,10 @@ pub use config::{
 pub use decision::DecisionState;
 pub use event::{EventAccumulator, EventStep};
 pub use features::{
-    event_features, FeatureVector, FEATURE_NAMES, N_FEATURES, N_SIGNALS, SIGNAL_NAMES,
+    event_features, FeatureVector, SpeedFeatures, FEATURE_NAMES, N_FEATURES, N_SIGNALS,
+    N_SPEED_FEATURES, N_TABLE1_FEATURES, SIGNAL_NAMES,
 };
+pub use longitudinal::SpeedDerivative;
 pub use network::classify;
 pub use normalization::{
     curve_radius_m, quadratic, FeatureNormalization, Quadratic, MIN_YAW_RATE_RADPS,

@@ -109,7 +109,21 @@ mod tests {
         // An event at 20 m/s on a 100 m radius: mean a_y 4 m/s^2, mean yaw rate 0.2 rad/s.
         let on = |radius: f64, x0: f64| -> FeatureVector {
             let r = 0.2;
-            [x0, 2.0, 3.0, 4.0, radius * r * r, 6.0, r, 8.0, 9.0, 10.0]
+            [
+                x0,
+                2.0,
+                3.0,
+                4.0,
+                radius * r * r,
+                6.0,
+                r,
+                8.0,
+                9.0,
+                10.0,
+                25.0,
+                2.0,
+                1.5,
+            ]
         };
         let f = on(100.0, 1.0);
         assert_eq!(FeatureNormalization::IDENTITY.apply(&f), f);

@@ -40,7 +40,7 @@ pub enum RecognizerStatus {
 /// An event that closed on this sample and was classified.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CompletedEvent {
-    /// Its ten features (Table 1, before any normalization).
+    /// Its features (Table 1 and the speed choice, before any normalization).
     pub features: FeatureVector,
     /// Network output for it, by style index.
     pub probabilities: [f64; N_STYLES],
@@ -63,6 +63,8 @@ pub struct RecognizerOutput {
     pub events_used: u32,
     /// Whether a steering event is open after this sample.
     pub event_active: bool,
+    /// Whether a closed event is waiting for the end of its exit window after this sample.
+    pub event_pending: bool,
     /// The event that closed on this sample, if it was classified.
     pub completed: Option<CompletedEvent>,
     /// Sample status.
@@ -98,6 +100,7 @@ fn output(
         probabilities: state.decision.probabilities,
         events_used: state.decision.events_used,
         event_active: state.event.is_active(),
+        event_pending: state.event.is_pending(),
         completed,
         status,
     }
@@ -122,15 +125,18 @@ pub fn update(
         input.torsion_bar_torque_nm.abs(),
     ];
     // One finiteness test for all inputs: a NaN or infinity anywhere poisons the sum.
-    let check = input.time_s + angle + signals.iter().sum::<f64>();
+    let check = input.time_s + angle + input.speed_mps + signals.iter().sum::<f64>();
     if !check.is_finite() {
         state.event.abort();
         return output(state, None, RecognizerStatus::NonFiniteInput);
     }
-    let completed = match state
-        .event
-        .step(&config.segmentation, input.time_s, angle, &signals)
-    {
+    let completed = match state.event.step(
+        &config.segmentation,
+        input.time_s,
+        angle,
+        input.speed_mps.abs(),
+        &signals,
+    ) {
         EventStep::Completed {
             features,
             start_time_s,
@@ -161,6 +167,7 @@ mod tests {
     use crate::recognizer::config::{
         ContinuousConfig, NetworkWeights, RecognizerMode, SegmentationConfig,
     };
+    use crate::recognizer::N_FEATURES;
 
     /// A config whose network favours output 0 through its bias only.
     fn config(mode: RecognizerMode) -> RecognizerConfig {
@@ -170,13 +177,15 @@ mod tests {
                 on_threshold_rad: 0.2,
                 off_threshold_rad: 0.1,
                 min_duration_s: 0.0,
+                exit_window_s: 0.0,
+                accel_time_constant_s: 0.5,
             },
             continuous: ContinuousConfig::default(),
             normalization: crate::recognizer::FeatureNormalization::IDENTITY,
-            feature_min: [0.0; 10],
-            feature_inv_range: [1.0; 10],
-            projection_mean: [0.0; 10],
-            projection: [[0.0; 3]; 10],
+            feature_min: [0.0; N_FEATURES],
+            feature_inv_range: [1.0; N_FEATURES],
+            projection_mean: [0.0; N_FEATURES],
+            projection: [[0.0; 3]; N_FEATURES],
             network: NetworkWeights {
                 hidden_weights: [[0.0; 3]; 10],
                 hidden_bias: [0.0; 10],
@@ -206,9 +215,21 @@ mod tests {
         let out = update(&cfg, &mut st, &bad);
         assert_eq!(out.status, RecognizerStatus::NonFiniteInput);
         assert!(!out.event_active);
-        // Closing sample: nothing was open, so nothing is classified.
-        let out = update(&cfg, &mut st, &sample(0.02, 0.0));
-        assert!(out.completed.is_none() && out.style.is_none());
+        // Closing sample and the exit window: nothing was open, so nothing is classified.
+        for t in [0.02, 0.03] {
+            let out = update(&cfg, &mut st, &sample(t, 0.0));
+            assert!(out.completed.is_none() && out.style.is_none());
+        }
+        // A NaN also drops an event waiting for its exit window.
+        update(&cfg, &mut st, &sample(0.04, 0.5));
+        update(&cfg, &mut st, &sample(0.05, 0.5));
+        assert!(update(&cfg, &mut st, &sample(0.06, 0.0)).event_pending);
+        let out = update(&cfg, &mut st, &bad);
+        assert_eq!(out.status, RecognizerStatus::NonFiniteInput);
+        assert!(!out.event_pending);
+        assert!(update(&cfg, &mut st, &sample(0.08, 0.0))
+            .completed
+            .is_none());
     }
 
     #[test]
@@ -217,7 +238,10 @@ mod tests {
         let mut st = RecognizerState::new();
         update(&cfg, &mut st, &sample(0.0, 0.5));
         update(&cfg, &mut st, &sample(0.01, 0.5));
+        // Closed on the third sample; its (zero) exit window ends on the fourth.
         let out = update(&cfg, &mut st, &sample(0.02, 0.0));
+        assert!(out.completed.is_none() && out.event_pending);
+        let out = update(&cfg, &mut st, &sample(0.03, 0.0));
         let e = out.completed.expect("event classified");
         // Logits (2, 0, 0): p0 = e^2 / (e^2 + 2).
         let e2 = libm::exp(2.0);

@@ -169,9 +169,11 @@ fn against_truth(sec: &mut steerfeel_report::Section, s: &Summary, online: &Onli
         .accuracy_ideal_vs_truth
         .map_or("-".to_string(), |a| format!("{:.1} %", 100.0 * a));
     sec.paragraph(format!(
-        "Against the drivers' latent style (issue 11). Features: {} (Table 1 each measured \
-         against the training population on a curve of the event's own radius, mean |a_y| / mean \
-         |r|^2; `paper` is Table 1 as measured). One-shot: {:.1} % of the new drivers; continuous \
+        "Against the drivers' latent style (issue 11). Features: {} (`driver`: the steering \
+         rate, the peak torque and the speed choice around each curve, approach speed, braking \
+         and exit acceleration, each measured against the training population on a curve of the \
+         event's own radius, mean |a_y| / mean |r|^2; `curve`: all ten Table 1 features so \
+         measured; `paper`: Table 1 as measured). One-shot: {:.1} % of the new drivers; continuous \
          mode, which accumulates the evidence of every event: {:.1} % ({:.1} % against the FCM \
          labels). The ceiling, the ideal classifier that knows every latent parameter and the \
          distributions they were drawn from: {ceiling}. The table after the chart gives the \
@@ -228,16 +230,16 @@ fn against_truth(sec: &mut steerfeel_report::Section, s: &Summary, online: &Onli
     let mut t = Table::new([
         "training seed",
         "new-driver seed",
-        "curve: one-shot vs truth, %",
-        "curve: one-shot vs FCM, %",
-        "curve: continuous vs truth, %",
+        "driver: one-shot vs truth, %",
+        "driver: one-shot vs FCM, %",
+        "driver: continuous vs truth, %",
         "paper: one-shot vs truth, %",
         "paper: continuous vs truth, %",
         "ideal classifier, %",
     ])
     .with_caption(
         "Recognition trained on each population and scored on its new drivers, with the \
-         curve-normalized features (the default) and the paper's Table 1 features, against the \
+         driver features (the default) and the paper's Table 1 features, against the \
          drivers' latent style and against the FCM labels (issue 11's bars: one-shot mean 80 %, \
          none below 65 %; continuous 95 %; against FCM 90 %). The last row is the mean.",
     );
@@ -245,9 +247,9 @@ fn against_truth(sec: &mut steerfeel_report::Section, s: &Summary, online: &Onli
         t.push_row(vec![
             Cell::text(r.training_seed.to_string()),
             Cell::text(r.new_driver_seed.to_string()),
-            pct(r.curve_once_vs_truth),
-            pct(r.curve_once_vs_fcm),
-            pct(r.curve_continuous_vs_truth),
+            pct(r.driver_once_vs_truth),
+            pct(r.driver_once_vs_fcm),
+            pct(r.driver_continuous_vs_truth),
             pct(r.paper_once_vs_truth),
             pct(r.paper_continuous_vs_truth),
             r.ideal_vs_truth.map_or(Cell::text("-"), pct),
@@ -256,23 +258,30 @@ fn against_truth(sec: &mut steerfeel_report::Section, s: &Summary, online: &Onli
     t.push_row(vec![
         Cell::text("mean"),
         Cell::text(""),
-        pct(spread.mean_curve_once_vs_truth),
-        pct(spread.mean_curve_once_vs_fcm),
-        pct(spread.mean_curve_continuous_vs_truth),
+        pct(spread.mean_driver_once_vs_truth),
+        pct(spread.mean_driver_once_vs_fcm),
+        pct(spread.mean_driver_continuous_vs_truth),
         pct(spread.mean_paper_once_vs_truth),
         pct(spread.mean_paper_continuous_vs_truth),
         Cell::text(""),
     ]);
     sec.table(t);
     if let Some(effects) = &s.offline.style_effect_sizes {
-        let mut t = Table::new(["feature", "eta^2, Table 1 value", "eta^2, clustered value"])
-            .with_caption(
-                "Effect size of the latent style on each feature over the kept training events \
-                 (one-way ANOVA eta^2): before and after the curve normalization.",
-            );
+        let mut t = Table::new([
+            "feature",
+            "used",
+            "eta^2, as measured",
+            "eta^2, curve-normalized",
+        ])
+        .with_caption(
+            "Effect size of the latent style on each feature over the kept training events \
+             (one-way ANOVA eta^2): before and after the curve normalization. The features \
+             not used are held at zero by the pipeline.",
+        );
         for e in effects {
             t.push_row(vec![
                 Cell::text(&e.feature),
+                Cell::text(if e.used { "yes" } else { "no" }),
                 Cell::number(e.eta_squared_raw, 3),
                 Cell::number(e.eta_squared, 3),
             ]);

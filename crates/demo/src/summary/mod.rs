@@ -65,7 +65,7 @@ pub struct Summary {
     /// Online check.
     pub online: OnlineSummary,
     /// Recognition trained and scored on several populations (the demo's seed first), with the
-    /// curve-normalized and the paper's features: the spread of the figures above.
+    /// default driver features and the paper's: the spread of the figures above.
     pub recognition_over_seeds: RecognitionSpread,
     /// Every feel run, plan order.
     pub feel_runs: Vec<RunRow>,

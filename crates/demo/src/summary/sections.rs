@@ -24,7 +24,7 @@ pub struct PopulationSummary {
 /// The offline model.
 #[derive(Debug, Clone, Serialize)]
 pub struct OfflineSummary {
-    /// The features clustered (`curve` or `paper`).
+    /// The features clustered (`driver`, `curve` or `paper`).
     pub features: &'static str,
     /// Per feature, the one-way ANOVA eta^2 of the latent style, Table 1 and clustered value.
     pub style_effect_sizes: Option<Vec<steerfeel_style::FeatureEffect>>,
@@ -97,14 +97,14 @@ pub struct OnlineSummary {
 pub struct RecognitionSpread {
     /// One row per training population, the demo's seed first.
     pub seeds: Vec<crate::recognition::SeedRecognition>,
-    /// Mean over the seeds of the curve features' one-shot accuracy against truth.
-    pub mean_curve_once_vs_truth: f64,
+    /// Mean over the seeds of the driver features' one-shot accuracy against truth.
+    pub mean_driver_once_vs_truth: f64,
     /// The least of the same.
-    pub min_curve_once_vs_truth: f64,
-    /// Mean of the curve features' continuous accuracy against truth.
-    pub mean_curve_continuous_vs_truth: f64,
-    /// Mean of the curve features' one-shot accuracy against the FCM labels.
-    pub mean_curve_once_vs_fcm: f64,
+    pub min_driver_once_vs_truth: f64,
+    /// Mean of the driver features' continuous accuracy against truth.
+    pub mean_driver_continuous_vs_truth: f64,
+    /// Mean of the driver features' one-shot accuracy against the FCM labels.
+    pub mean_driver_once_vs_fcm: f64,
     /// Mean of the paper features' one-shot accuracy against truth.
     pub mean_paper_once_vs_truth: f64,
     /// Mean of the paper features' continuous accuracy against truth.
@@ -119,13 +119,13 @@ impl RecognitionSpread {
         };
         RecognitionSpread {
             seeds: seeds.to_vec(),
-            mean_curve_once_vs_truth: mean(|s| s.curve_once_vs_truth),
-            min_curve_once_vs_truth: seeds
+            mean_driver_once_vs_truth: mean(|s| s.driver_once_vs_truth),
+            min_driver_once_vs_truth: seeds
                 .iter()
-                .map(|s| s.curve_once_vs_truth)
+                .map(|s| s.driver_once_vs_truth)
                 .fold(f64::NAN, f64::min),
-            mean_curve_continuous_vs_truth: mean(|s| s.curve_continuous_vs_truth),
-            mean_curve_once_vs_fcm: mean(|s| s.curve_once_vs_fcm),
+            mean_driver_continuous_vs_truth: mean(|s| s.driver_continuous_vs_truth),
+            mean_driver_once_vs_fcm: mean(|s| s.driver_once_vs_fcm),
             mean_paper_once_vs_truth: mean(|s| s.paper_once_vs_truth),
             mean_paper_continuous_vs_truth: mean(|s| s.paper_continuous_vs_truth),
         }

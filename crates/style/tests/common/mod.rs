@@ -7,6 +7,7 @@
 use std::io::Write;
 use std::path::Path;
 
+use steerfeel_core::recognizer::{N_FEATURES, N_TABLE1_FEATURES};
 use steerfeel_core::Style;
 use steerfeel_style::rng::SplitMix64;
 use steerfeel_style::TrainingSample;
@@ -14,20 +15,29 @@ use steerfeel_style::TrainingSample;
 /// Class intensity centres: aggressive, normal, conservative.
 pub const INTENSITY: [f64; 3] = [1.6, 1.0, 0.62];
 
-/// Per-feature base scales (SI) for intensity 1.
-const BASE: [f64; 10] = [1.2, 2.4, 0.4, 1.1, 2.0, 3.0, 0.15, 0.22, 1.5, 2.6];
+/// Per-feature base scales (SI) for intensity 1: Table 1's ten, then the speed choice
+/// (approach speed, braking, exit acceleration).
+const BASE: [f64; N_FEATURES] = [
+    1.2, 2.4, 0.4, 1.1, 2.0, 3.0, 0.15, 0.22, 1.5, 2.6, 25.0, 2.0, 1.5,
+];
 
 /// Three overlapping clusters of events: `counts` per style, log-normal spread around the class
 /// intensity (sigma 0.12 shared, 0.05 per feature), so neighbouring classes overlap.
 pub fn synthetic_features(counts: [usize; 3], seed: u64) -> Vec<TrainingSample> {
     let mut rng = SplitMix64::new(seed);
+    // The speed-choice features' spread from a second generator, so the Table 1 features are
+    // the very draws they were before those features existed.
+    let mut speed_rng = SplitMix64::new(seed ^ 0x5eed_5eed);
     let mut out = Vec::new();
     for style in Style::ALL {
         for _ in 0..counts[style.index()] {
             let lam = INTENSITY[style.index()] * (0.12 * rng.normal()).exp();
-            let mut f = [0.0; 10];
-            for j in 0..10 {
+            let mut f = [0.0; N_FEATURES];
+            for j in 0..N_TABLE1_FEATURES {
                 f[j] = BASE[j] * lam * (0.05 * rng.normal()).exp();
+            }
+            for j in N_TABLE1_FEATURES..N_FEATURES {
+                f[j] = BASE[j] * lam * (0.05 * speed_rng.normal()).exp();
             }
             out.push(TrainingSample {
                 features: f,
@@ -88,7 +98,7 @@ pub struct Noise {
 }
 
 /// Writes a 100 Hz log of `drivers[k]` driving curve k (the list is cycled over the course; pass
-/// one driver for a steady style, or a changing list for a style switch). Kinematic bicycle with
+/// one driver for a steady style, or a changing list for a style switch), then 8 s of straight. Kinematic bicycle with
 /// steering ratio 16 and wheelbase 2.7 m; extra columns included to test that unknown ones are
 /// ignored.
 pub fn write_log(path: &Path, drivers: &[Driver], curves: usize, noise: Noise, seed: u64) {
@@ -102,11 +112,12 @@ pub fn write_log(path: &Path, drivers: &[Driver], curves: usize, noise: Noise, s
     )
     .expect("write");
     let mut t = 0.0;
+    let mut v = 0.0;
     for k in 0..curves {
         let d = drivers[k % drivers.len()];
         let (radius, bend) = COURSE[k % COURSE.len()];
         let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
-        let v = (d.lateral_accel_mps2 * radius).sqrt();
+        v = (d.lateral_accel_mps2 * radius).sqrt();
         let peak = ratio * wheelbase / radius;
         let hold = (bend * radius / v - d.entry_time_s).max(0.5);
         let straight = 3.0;
@@ -152,6 +163,20 @@ pub fn write_log(path: &Path, drivers: &[Driver], curves: usize, noise: Noise, s
             .expect("write");
             t += dt;
         }
+    }
+    // A last straight, so the last curve's exit window (6 s) ends inside the log.
+    for _ in 0..(8.0 / dt) as usize {
+        writeln!(
+            w,
+            "{t:.4},{v:.6},{:.8},{:.8},{:.6},0,{:.6},{:.8},0,0,0,x",
+            noise.angle_rad * rng.normal(),
+            noise.rate_radps * rng.normal(),
+            noise.torque_nm * rng.normal(),
+            noise.accel_mps2 * rng.normal(),
+            noise.yaw_radps * rng.normal(),
+        )
+        .expect("write");
+        t += dt;
     }
     w.flush().expect("flush");
 }
