@@ -120,9 +120,21 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
-    // The same with the curve normalization (the default): its fit is ten pairs of 3 x 3
-    // least-squares problems, so the cost is the pipeline's.
+    // The same with the curve normalization: its fit is thirteen pairs of 3 x 3 least-squares
+    // problems, so the cost is the pipeline's.
     g.bench_function("train_300_events_curve", |b| {
+        b.iter(|| {
+            train(
+                black_box(&samples),
+                &TrainOptions {
+                    features: steerfeel_style::FeatureSet::Curve,
+                    ..TrainOptions::default()
+                },
+            )
+        })
+    });
+    // The default: the driver feature set (the same normalization, six features used).
+    g.bench_function("train_300_events_driver", |b| {
         b.iter(|| train(black_box(&samples), &TrainOptions::default()))
     });
     g.finish();

@@ -12,10 +12,11 @@ mod common;
 use std::path::Path;
 use std::process::Command;
 
-use steerfeel_core::recognizer::N_FEATURES;
+use steerfeel_core::recognizer::{N_FEATURES, N_SPEED_FEATURES, N_TABLE1_FEATURES};
 use steerfeel_style::fcm::{fcm, random_memberships};
 use steerfeel_style::pca::{project, Pca};
 use steerfeel_style::scaler::MinMaxScaler;
+use steerfeel_style::segment_events;
 use steerfeel_testkit::workspace_root;
 
 fn run(python: &Path, script: &str, args: &[&Path], extra: &[String]) -> serde_json::Value {
@@ -283,4 +284,113 @@ fn curve_normalization_and_effect_size_match_numpy_and_scipy() {
     let theirs = reference["eta_squared"].as_f64().expect("eta^2");
     println!("eta^2 ours {ours}, scipy {theirs}");
     assert!((ours - theirs).abs() < 1e-12, "{ours} vs {theirs}");
+}
+
+#[test]
+fn speed_choice_features_match_an_independent_scipy_implementation() {
+    use steerfeel_core::recognizer::{RecognizerInput, SegmentationConfig, SpeedDerivative};
+    let Some(python) = steerfeel_testkit::require_or_skip(
+        steerfeel_testkit::Tool::PyrefPython,
+        "speed_choice_features_match_an_independent_scipy_implementation",
+    ) else {
+        return;
+    };
+    // 128 Hz (a binary-exact step), 150 s: cruise, brake into a curve, accelerate out, with
+    // speed noise; curves (|angle| 0.5 rad) at 20-30 s, 60-66 s, 66.5-70 s (a second curve
+    // opening inside the first one's exit window), 71-71.5 s (a blip: discarded, but its
+    // opening ends the exit window of the one before), 100-108 s, and 145 s to the end (open
+    // when the log ends: dropped).
+    let dt = 1.0 / 128.0;
+    let mut rng = steerfeel_style::rng::SplitMix64::new(41);
+    let speed = |t: f64| -> f64 {
+        let base = 25.0 + 2.0 * (0.05 * t).sin();
+        let brake = |t0: f64| 6.0 * (1.0 / (1.0 + (-(t - t0)).exp()));
+        base - brake(18.0) + brake(32.0) - brake(57.0) + brake(72.0) - brake(97.0) + brake(110.0)
+    };
+    let curves = [
+        (20.0, 30.0),
+        (60.0, 66.0),
+        (66.5, 70.0),
+        (71.0, 71.5),
+        (100.0, 108.0),
+        (145.0, 151.0),
+    ];
+    let samples: Vec<RecognizerInput> = (0..(150.0 / dt) as usize)
+        .map(|i| {
+            let t = i as f64 * dt;
+            let angle = if curves.iter().any(|&(a, b)| (a..b).contains(&t)) {
+                0.5
+            } else {
+                0.0
+            };
+            RecognizerInput {
+                time_s: t,
+                speed_mps: speed(t) + 0.02 * rng.normal(),
+                steering_wheel_angle_rad: angle,
+                ..Default::default()
+            }
+        })
+        .collect();
+    let seg = SegmentationConfig::default();
+    let ours = segment_events(&samples, &seg);
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("speed.csv");
+    let rows: Vec<[f64; 3]> = samples
+        .iter()
+        .map(|s| [s.time_s, s.speed_mps, s.steering_wheel_angle_rad.abs()])
+        .collect();
+    write_rows(&input, &rows);
+    let args: Vec<String> = [
+        seg.on_threshold_rad,
+        seg.off_threshold_rad,
+        seg.min_duration_s,
+        seg.exit_window_s,
+        seg.accel_time_constant_s,
+    ]
+    .iter()
+    .map(|v| format!("{v:.17e}"))
+    .collect();
+    let out = dir.path().join("speed_features_ref.py.json");
+    let status = Command::new(&python)
+        .arg(workspace_root().join("scripts/pyref/speed_features_ref.py"))
+        .arg(&input)
+        .args(&args)
+        .arg(&out)
+        .status()
+        .expect("python runs");
+    assert!(status.success(), "speed_features_ref.py failed: {status}");
+    let reference: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).expect("output")).expect("json");
+    // The filtered derivative, sample by sample.
+    let accel_ref = floats(&reference["accel"]);
+    let mut d = SpeedDerivative::new();
+    let mut worst: f64 = 0.0;
+    for (s, theirs) in samples.iter().zip(&accel_ref) {
+        let a = d.update(s.time_s, s.speed_mps, seg.accel_time_constant_s);
+        worst = worst.max((a - theirs).abs());
+    }
+    println!("speed derivative: largest difference {worst:.2e} m/s^2");
+    assert!(worst < 1e-9, "{worst}");
+    // The events: the same four kept, the same three features.
+    let theirs = reference["events"].as_array().expect("events");
+    assert_eq!(ours.len(), 4, "kept events");
+    assert_eq!(theirs.len(), ours.len());
+    for (e, r) in ours.iter().zip(theirs) {
+        let r = floats(r);
+        for k in 0..N_SPEED_FEATURES {
+            let a = e.features[N_TABLE1_FEATURES + k];
+            println!(
+                "event at {:.1} s, feature {k}: ours {a:.9}, scipy {:.9}",
+                e.start_time_s, r[k]
+            );
+            assert!((a - r[k]).abs() < 1e-9, "{a} vs {}", r[k]);
+        }
+    }
+    // And they read what was driven: braking of about 1.5 m/s^2 before the first curve and
+    // acceleration of about the same out of it (a logistic of 6 m/s, peak slope 1.5 m/s^2).
+    let first = &ours[0].features[N_TABLE1_FEATURES..];
+    assert!(
+        (1.2..1.6).contains(&first[1]) && (1.2..1.6).contains(&first[2]),
+        "{first:?}"
+    );
 }
