@@ -38,6 +38,7 @@ def main() -> None:
     accel[0] = 0.0
     # Every closed event: opening index, closing index (first sample below `off`).
     spans = []
+    open_at_end = None  # an event still open when the log ends: its opening ends a window too
     i, n = 0, len(t)
     while i < n:
         if angle[i] <= on:
@@ -47,6 +48,7 @@ def main() -> None:
         while end < n and angle[end] >= off:
             end += 1
         if end == n:
+            open_at_end = i
             break
         spans.append((i, end))
         i = end + 1
@@ -55,7 +57,12 @@ def main() -> None:
     for j, (o, c) in enumerate(spans):
         if t[c - 1] - t[o] < min_duration:
             continue
-        next_open = spans[j + 1][0] if j + 1 < len(spans) else n
+        if j + 1 < len(spans):
+            next_open = spans[j + 1][0]
+        elif open_at_end is not None:
+            next_open = open_at_end
+        else:
+            next_open = n
         late = [k for k in range(c + 1, next_open) if t[k] > t[c - 1] + exit_window]
         if late:
             x = late[0]

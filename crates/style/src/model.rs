@@ -88,9 +88,9 @@ impl FeatureSet {
 pub struct ProjectionParams {
     /// Source of the matrix.
     pub source: ProjectionSource,
-    /// Mean subtracted from the scaled features (10).
+    /// Mean subtracted from the scaled features (13).
     pub mean: Vec<f64>,
-    /// `[feature][component]`, 10 x 3.
+    /// `[feature][component]`, 13 x 3.
     pub matrix: Vec<Vec<f64>>,
     /// Share of the scaled features' total variance that the three components carry.
     pub retained_variance_ratio: f64,
@@ -204,7 +204,7 @@ pub struct Model {
     /// The features the pipeline clusters; absent in older files, which hold the paper's.
     #[serde(default)]
     pub features: FeatureSet,
-    /// The curve normalization (with `features = curve` only).
+    /// The curve normalization (with `features = driver` or `curve` only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub normalization: Option<NormalizationParams>,
     /// Min-max scaler.
@@ -487,10 +487,18 @@ impl Model {
             .map_or(FeatureNormalization::IDENTITY, NormalizationParams::to_core)
     }
 
-    /// What the pipeline clusters for an event with Table 1 `features`: the features
-    /// themselves, or normalized against the curve.
+    /// What the pipeline screens and clusters for an event with `features`: the features
+    /// themselves or normalized against the curve, with the set's unused features held at zero
+    /// (as in training).
     pub fn input_features(&self, features: &FeatureVector) -> FeatureVector {
-        self.feature_normalization().apply(features)
+        let normalized = self.feature_normalization().apply(features);
+        std::array::from_fn(|k| {
+            if self.features.uses(k) {
+                normalized[k]
+            } else {
+                0.0
+            }
+        })
     }
 
     /// Scaled and projected pipeline input ([`Self::input_features`]) of one event.

@@ -123,8 +123,10 @@ pub fn recognize_samples(
         let peak = samples.iter().map(|s| s.steering_wheel_angle_rad.abs()).fold(0.0, f64::max).to_degrees();
         format!(
             "no steering event: |steering-wheel angle| peaked at {peak:.1} deg, below the {on_deg:.1} deg \
-             event threshold (or no event lasted {:.2} s); no style recognized",
-            config.segmentation.min_duration_s
+             event threshold (or no event lasted {:.2} s, or the log ended within {:.1} s of the \
+             last one's end, before its exit window closed); no style recognized",
+            config.segmentation.min_duration_s,
+            config.segmentation.exit_window_s
         )
     });
     let duration_s = match (samples.first(), samples.last()) {

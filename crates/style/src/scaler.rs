@@ -1,4 +1,4 @@
-//! Min-max scaling of the ten features to [0, 1] over the training events.
+//! Min-max scaling of the features to [0, 1] over the training events.
 
 use serde::{Deserialize, Serialize};
 use steerfeel_core::recognizer::{FeatureVector, N_FEATURES};

@@ -3,7 +3,7 @@
 //!
 //! Rule (Tukey's fences, per feature): with Q1 and Q3 the 25 % and 75 % quantiles (linear
 //! interpolation between order statistics) and IQR = Q3 - Q1, an event is removed when any of
-//! its ten features lies outside [Q1 - k IQR, Q3 + k IQR]. The default k = 1.5 (Tukey's inner
+//! its features lies outside [Q1 - k IQR, Q3 + k IQR]. The default k = 1.5 (Tukey's inner
 //! fence) removes about 15 % of the simulated course's events: losses of control and curves
 //! with an oscillating exit, whose steering-rate and torque peaks would otherwise stretch the
 //! min-max ranges and squeeze every ordinary event into a corner of the scaled space. With

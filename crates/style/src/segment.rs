@@ -70,8 +70,13 @@ fn max_of(values: impl Iterator<Item = f64>) -> f64 {
     values.fold(f64::NEG_INFINITY, f64::max)
 }
 
-/// The opening and closing sample indices of every closed event (kept or not), in time order.
-fn spans(samples: &[RecognizerInput], seg: &SegmentationConfig) -> Vec<(usize, usize)> {
+/// The opening and closing sample indices of every closed event (kept or not), in time order,
+/// and the opening index of an event still open when the log ends (it ends the exit window of
+/// the event before it, as online).
+fn spans(
+    samples: &[RecognizerInput],
+    seg: &SegmentationConfig,
+) -> (Vec<(usize, usize)>, Option<usize>) {
     let mut spans = Vec::new();
     let mut i = 0;
     while i < samples.len() {
@@ -87,13 +92,13 @@ fn spans(samples: &[RecognizerInput], seg: &SegmentationConfig) -> Vec<(usize, u
             end += 1;
         }
         if end == samples.len() {
-            break; // still open when the log ends
+            return (spans, Some(start)); // still open when the log ends
         }
         spans.push((start, end));
         // The closing sample is below the off threshold, so it cannot open the next event.
         i = end + 1;
     }
-    spans
+    (spans, None)
 }
 
 /// All complete events of a log, in time order.
@@ -103,7 +108,7 @@ pub fn segment_events(samples: &[RecognizerInput], seg: &SegmentationConfig) -> 
         .iter()
         .map(|s| derivative.update(s.time_s, s.speed_mps.abs(), seg.accel_time_constant_s))
         .collect();
-    let spans = spans(samples, seg);
+    let (spans, open_at_end) = spans(samples, seg);
     let mut events = Vec::new();
     let mut approach_start = 0;
     for (j, &(open, close)) in spans.iter().enumerate() {
@@ -111,7 +116,11 @@ pub fn segment_events(samples: &[RecognizerInput], seg: &SegmentationConfig) -> 
         if span < seg.min_duration_s {
             continue;
         }
-        let next_open = spans.get(j + 1).map_or(samples.len(), |&(o, _)| o);
+        let next_open = spans
+            .get(j + 1)
+            .map(|&(o, _)| o)
+            .or(open_at_end)
+            .unwrap_or(samples.len());
         let window_end_s = samples[close - 1].time_s + seg.exit_window_s;
         let Some(exit_end) = (close + 1..next_open.min(samples.len()))
             .find(|&i| samples[i].time_s > window_end_s)
@@ -137,4 +146,88 @@ pub fn segment_events(samples: &[RecognizerInput], seg: &SegmentationConfig) -> 
         approach_start = close;
     }
     events
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use steerfeel_core::recognizer::{EventAccumulator, EventStep};
+
+    /// The streaming events of `samples`, with their completion times.
+    fn online(samples: &[RecognizerInput], seg: &SegmentationConfig) -> Vec<(f64, FeatureVector)> {
+        let mut acc = EventAccumulator::new();
+        samples
+            .iter()
+            .filter_map(|s| {
+                match acc.step(
+                    seg,
+                    s.time_s,
+                    s.steering_wheel_angle_rad.abs(),
+                    s.speed_mps.abs(),
+                    &magnitudes(s),
+                ) {
+                    EventStep::Completed {
+                        start_time_s,
+                        features,
+                        ..
+                    } => Some((start_time_s, features)),
+                    _ => None,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn batch_and_streaming_agree_on_every_window_rule() {
+        // 10 Hz; speed rises and falls so every window sees a different extreme. Events (angle
+        // 0.5 rad): from the first sample to 3 s; 10-14 s; 14.5-17 s (opens in the previous
+        // window); 17.5-17.7 s (a blip that ends the previous window); 30-34 s, whose window
+        // ends by time exactly where the next event opens (40.1 s, the first sample past
+        // 34 + 6 = 40 s, rounded to the grid); 40.1-44 s; and 47 s to the end (still open: it
+        // ends the previous window at 47 s and is dropped).
+        let seg = SegmentationConfig::default();
+        let curves = [
+            (0.0, 3.0),
+            (10.0, 14.0),
+            (14.5, 17.0),
+            (17.5, 17.7),
+            (30.0, 34.0),
+            (40.1, 44.0),
+            (47.0, 60.0),
+        ];
+        let samples: Vec<RecognizerInput> = (0..550)
+            .map(|i| {
+                let t = f64::from(i) * 0.1;
+                let on = curves.iter().any(|&(a, b)| t >= a - 1e-9 && t < b - 1e-9);
+                RecognizerInput {
+                    time_s: t,
+                    // The last term: hard acceleration once the last event is open, which
+                    // only a window that wrongly ran on past its opening would see.
+                    speed_mps: 20.0
+                        + 5.0 * (0.3 * t).sin()
+                        + 2.0 * (1.1 * t).cos()
+                        + 3.0 * (t - 47.5).max(0.0),
+                    steering_wheel_angle_rad: if on { 0.5 } else { 0.0 },
+                    yaw_rate_radps: if on { 0.1 } else { 0.0 },
+                    ..Default::default()
+                }
+            })
+            .collect();
+        let batch = segment_events(&samples, &seg);
+        let stream = online(&samples, &seg);
+        let starts: Vec<f64> = batch.iter().map(|e| e.start_time_s).collect();
+        assert_eq!(starts.len(), 5, "{starts:?}");
+        assert_eq!(stream.len(), batch.len());
+        for (e, (start, f)) in batch.iter().zip(&stream) {
+            assert_eq!(e.start_time_s, *start);
+            for k in 0..N_FEATURES {
+                assert!(
+                    (e.features[k] - f[k]).abs() <= 1e-12 * f[k].abs().max(1.0),
+                    "event at {start} s, feature {k}: batch {} online {}",
+                    e.features[k],
+                    f[k]
+                );
+            }
+        }
+    }
 }

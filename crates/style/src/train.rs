@@ -105,7 +105,8 @@ pub struct TrainReport {
     pub outlier_flags: Vec<(String, usize)>,
     /// Projection used.
     pub projection: ProjectionSource,
-    /// Share of the scaled features' variance along each of the ten principal axes (PCA only).
+    /// Share of the scaled features' variance along each of the thirteen principal axes (PCA
+    /// only; an unused feature's axis carries none).
     pub explained_variance_ratio: Vec<f64>,
     /// Share of the scaled features' total variance the three used components carry.
     pub retained_variance_ratio: f64,
@@ -181,6 +182,13 @@ fn validate(o: &TrainOptions) -> Result<(), StyleError> {
     }
     if !(o.bpnn.learning_rate > 0.0 && o.bpnn.learning_rate.is_finite()) {
         return Err(options_err("bpnn.learning_rate", "must be finite and > 0"));
+    }
+    if o.projection == ProjectionSource::Paper && o.features == FeatureSet::Driver {
+        return Err(options_err(
+            "projection",
+            "the paper's matrix projects the ten Table 1 features and would drop the driver \
+             set's speed-choice features; use it with `features = paper` or `curve`",
+        ));
     }
     Ok(())
 }
@@ -275,9 +283,9 @@ pub fn train(
         options.fcm_tolerance,
         options.fcm_max_iterations,
     )?;
-    // 5. Name clusters by their centroid's intensity. The centroid is taken in the scaled 10D
+    // 5. Name clusters by their centroid's intensity. The centroid is taken in the scaled feature
     //    feature space with FCM's own weights u^m (so it does not depend on the projection), and
-    //    its intensity is the sum of its ten scaled features: the most intense is aggressive.
+    //    its intensity is the sum of its scaled features (unused ones are zero): the most intense is aggressive.
     let mut centroid10 = [[0.0; N_FEATURES]; N_STYLES];
     let mut weight = [0.0; N_STYLES];
     for (z, u) in scaled.iter().zip(&fc.memberships) {

@@ -298,8 +298,9 @@ fn speed_choice_features_match_an_independent_scipy_implementation() {
     // 128 Hz (a binary-exact step), 150 s: cruise, brake into a curve, accelerate out, with
     // speed noise; curves (|angle| 0.5 rad) at 20-30 s, 60-66 s, 66.5-70 s (a second curve
     // opening inside the first one's exit window), 71-71.5 s (a blip: discarded, but its
-    // opening ends the exit window of the one before), 100-108 s, and 145 s to the end (open
-    // when the log ends: dropped).
+    // opening ends the exit window of the one before), 100-108 s, 130-140 s, and 143 s to the
+    // end (open when the log ends: dropped, but its opening ends the exit window of the one
+    // before).
     let dt = 1.0 / 128.0;
     let mut rng = steerfeel_style::rng::SplitMix64::new(41);
     let speed = |t: f64| -> f64 {
@@ -313,7 +314,8 @@ fn speed_choice_features_match_an_independent_scipy_implementation() {
         (66.5, 70.0),
         (71.0, 71.5),
         (100.0, 108.0),
-        (145.0, 151.0),
+        (130.0, 140.0),
+        (143.0, 151.0),
     ];
     let samples: Vec<RecognizerInput> = (0..(150.0 / dt) as usize)
         .map(|i| {
@@ -371,9 +373,9 @@ fn speed_choice_features_match_an_independent_scipy_implementation() {
     }
     println!("speed derivative: largest difference {worst:.2e} m/s^2");
     assert!(worst < 1e-9, "{worst}");
-    // The events: the same four kept, the same three features.
+    // The events: the same five kept, the same three features.
     let theirs = reference["events"].as_array().expect("events");
-    assert_eq!(ours.len(), 4, "kept events");
+    assert_eq!(ours.len(), 5, "kept events");
     assert_eq!(theirs.len(), ours.len());
     for (e, r) in ours.iter().zip(theirs) {
         let r = floats(r);

@@ -120,6 +120,18 @@ fn paper_projection_option_is_used_and_reported() {
         r.retained_variance_ratio
     );
     assert!(r.retained_variance_ratio > 0.5);
+    // The speed-choice features have no rows in the paper's matrix.
+    assert!(model.projection.matrix[10..]
+        .iter()
+        .flatten()
+        .all(|&p| p == 0.0));
+    // With the driver set (the default) it would drop them: refused, the option named.
+    let driver = TrainOptions {
+        projection: ProjectionSource::Paper,
+        ..TrainOptions::default()
+    };
+    let e = train(&samples, &driver).unwrap_err();
+    assert!(e.to_string().contains("projection"), "{e}");
 }
 
 #[test]

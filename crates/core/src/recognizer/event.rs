@@ -124,6 +124,8 @@ impl EventAccumulator {
     }
 
     /// Drops the open event and the one in its exit window, if any (used on a faulty sample).
+    /// The approach has already restarted at the dropped event's closing sample, so the next
+    /// event's approach starts there, not at the last event classified.
     pub fn abort(&mut self) {
         self.active = false;
         self.pending = None;

@@ -33,11 +33,13 @@ pub struct RecognizerInput {
 pub enum RecognizerStatus {
     /// The sample was used.
     Ok,
-    /// A value was NaN or infinite: the sample was skipped and any open event dropped.
+    /// A value was NaN or infinite: the sample was skipped, and any open event and any event
+    /// waiting for its exit window dropped.
     NonFiniteInput,
 }
 
-/// An event that closed on this sample and was classified.
+/// An event whose exit window ended on this sample (up to `exit_window_s` after it closed),
+/// classified.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CompletedEvent {
     /// Its features (Table 1 and the speed choice, before any normalization).
@@ -65,7 +67,7 @@ pub struct RecognizerOutput {
     pub event_active: bool,
     /// Whether a closed event is waiting for the end of its exit window after this sample.
     pub event_pending: bool,
-    /// The event that closed on this sample, if it was classified.
+    /// The event classified on this sample (its exit window ended), if any.
     pub completed: Option<CompletedEvent>,
     /// Sample status.
     pub status: RecognizerStatus,
