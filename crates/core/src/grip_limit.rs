@@ -67,14 +67,17 @@ impl Default for GripLimitCalibration {
     /// The conventional assist is the simulator's baseline column EPS (`steerfeel-sim`'s
     /// `BaselineConfig::default` takes these tables, at the same speeds): the car's assist before
     /// personalization.
-    /// The thresholds are assumed: engage where the grip check reads the tires saturated (its
-    /// factor near zero: the lateral acceleration at most 0.7 of what the angle gives in the
-    /// linear range, for about its 0.1 s filter time), release once they have gripped again for
-    /// half a second.
+    /// The thresholds are assumed: engage where the grip check reads the tires saturating (a
+    /// factor of 0.15: the lateral acceleration about 0.75 of what the angle gives in the linear
+    /// range, for about the check's 0.1 s filter time; the factor is 0 at 0.7 and 1 at 0.9),
+    /// release once they have gripped again for half a second. The engage level was 0.05 (about
+    /// 0.73) until a sweep of 0.05 / 0.1 / 0.15 on the snow lane change (crates/core/README.md,
+    /// "At the grip limit"): 0.15 is the lowest at which no style hits more cones than the
+    /// baseline.
     fn default() -> Self {
         Self {
             enabled: true,
-            engage_grip_factor: 0.05,
+            engage_grip_factor: 0.15,
             release_grip_factor: 0.9,
             release_hold_s: 0.5,
             release_band_mps2: 0.5,

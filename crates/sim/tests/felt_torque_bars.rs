@@ -200,15 +200,16 @@ fn lane_change_effort_is_ordered_by_style_on_every_road() {
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
-// Bar missed (issue 10, "Effort"): the normal style's lane-change peak is 1.48 / 1.52 / 1.70x the
-// baseline's with the PID tracker (dry / wet / snow: 8.60 / 8.67 / 9.60 Nm against 5.81 / 5.70 /
-// 5.64 Nm) and 1.34 / 1.39 / 1.78x with the MPC (7.81 / 7.92 / 10.01 Nm). On dry the peaks are
+// Bar missed (issue 10, "Effort"): the normal style's lane-change peak is 1.48 / 1.52 / 1.54x the
+// baseline's with the PID tracker (dry / wet / snow: 8.60 / 8.67 / 8.67 Nm against 5.81 / 5.70 /
+// 5.64 Nm) and 1.34 / 1.39 / 1.35x with the MPC (7.81 / 7.92 / 7.63 Nm); on snow 1.70x and 1.78x
+// before the handover engaged at a grip factor of 0.15 (2026-12-22; 0.05 before). On dry the peaks are
 // transients, not the map: the turn-in from a held straight, where return-to-center still holds
 // the reference while it hands over (8.6 Nm at 0.03 m/s^2), and the virtual wheel's lag behind the
 // map at the quick steering of each lane (crates/core/README.md, "Lane-change effort"). Not
 // loosened.
 #[test]
-#[ignore = "issue 10 bar missed: the normal style's lane-change peak is 1.34-1.78x the baseline's (bar 1.3x)"]
+#[ignore = "issue 10 bar missed: the normal style's lane-change peak is 1.34-1.54x the baseline's (bar 1.3x)"]
 fn lane_change_effort_of_the_normal_style_is_near_the_baseline_on_every_road() {
     let mut failures = Vec::new();
     for tracker in Tracker::ALL {
@@ -265,12 +266,11 @@ fn wet_lane_change_hits_no_more_cones_than_the_baseline() {
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
-// Bar missed (issue 10, "Low grip") on mu 0.3: with the grip-limit handover the styles hit 8 / 7 / 7
-// cones with the PID and 8 / 7 / 6 with the MPC (aggressive / normal / conservative) against the
-// baseline's 6 (before the handover 8 / 8 / 8 with the PID; crates/core/README.md, "At the grip
-// limit"). Not loosened.
+/// Issue 10, "Low grip": on mu 0.3 the same, every style, both trackers. Met since the grip-limit
+/// handover engages at a grip factor of 0.15 (6 cones everywhere, the baseline's 6); engaging at
+/// 0.05 the styles hit 8 / 7 / 7 with the PID and 8 / 7 / 6 with the MPC, and before the handover
+/// 8 / 8 / 8 (crates/core/README.md, "At the grip limit").
 #[test]
-#[ignore = "issue 10 bar missed: on snow the lane change hits 6-8 cones against the baseline's 6"]
 fn snowy_lane_change_hits_no_more_cones_than_the_baseline() {
     let failures: Vec<String> = Tracker::ALL
         .iter()
