@@ -109,34 +109,22 @@ fn bench(c: &mut Criterion) {
         .collect();
     let mut g = c.benchmark_group("training");
     g.sample_size(10);
-    g.bench_function("train_300_events", |b| {
-        b.iter(|| {
-            train(
-                black_box(&samples),
-                &TrainOptions {
-                    features: steerfeel_style::FeatureSet::Paper,
-                    ..TrainOptions::default()
-                },
-            )
-        })
-    });
-    // The same with the curve normalization: its fit is thirteen pairs of 3 x 3 least-squares
-    // problems, so the cost is the pipeline's.
-    g.bench_function("train_300_events_curve", |b| {
-        b.iter(|| {
-            train(
-                black_box(&samples),
-                &TrainOptions {
-                    features: steerfeel_style::FeatureSet::Curve,
-                    ..TrainOptions::default()
-                },
-            )
-        })
-    });
-    // The default: the driver feature set (the same normalization, six features used).
-    g.bench_function("train_300_events_driver", |b| {
-        b.iter(|| train(black_box(&samples), &TrainOptions::default()))
-    });
+    // The paper's features; the curve normalization (its fit is thirteen pairs of 3 x 3
+    // least-squares problems, so the cost is the pipeline's); the default driver set.
+    for (name, features) in [
+        ("train_300_events", steerfeel_style::FeatureSet::Paper),
+        ("train_300_events_curve", steerfeel_style::FeatureSet::Curve),
+        (
+            "train_300_events_driver",
+            steerfeel_style::FeatureSet::Driver,
+        ),
+    ] {
+        let options = TrainOptions {
+            features,
+            ..TrainOptions::default()
+        };
+        g.bench_function(name, |b| b.iter(|| train(black_box(&samples), &options)));
+    }
     g.finish();
 }
 

@@ -77,6 +77,11 @@ impl FeatureSet {
         }
     }
 
+    /// `features` with the set's unused ones held at zero.
+    pub fn mask(self, features: &FeatureVector) -> FeatureVector {
+        std::array::from_fn(|k| if self.uses(k) { features[k] } else { 0.0 })
+    }
+
     /// Whether the features are curve-normalized.
     pub const fn normalized(self) -> bool {
         matches!(self, FeatureSet::Curve | FeatureSet::Driver)
@@ -491,14 +496,8 @@ impl Model {
     /// themselves or normalized against the curve, with the set's unused features held at zero
     /// (as in training).
     pub fn input_features(&self, features: &FeatureVector) -> FeatureVector {
-        let normalized = self.feature_normalization().apply(features);
-        std::array::from_fn(|k| {
-            if self.features.uses(k) {
-                normalized[k]
-            } else {
-                0.0
-            }
-        })
+        self.features
+            .mask(&self.feature_normalization().apply(features))
     }
 
     /// Scaled and projected pipeline input ([`Self::input_features`]) of one event.

@@ -223,7 +223,7 @@ pub fn train(
     };
     let all: Vec<FeatureVector> = normalized
         .iter()
-        .map(|f| std::array::from_fn(|k| if options.features.uses(k) { f[k] } else { 0.0 }))
+        .map(|f| options.features.mask(f))
         .collect();
     // 1. Screening.
     let screening = screen_outliers(&all, options.outlier_iqr_k);

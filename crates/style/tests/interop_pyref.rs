@@ -352,17 +352,7 @@ fn speed_choice_features_match_an_independent_scipy_implementation() {
     .iter()
     .map(|v| format!("{v:.17e}"))
     .collect();
-    let out = dir.path().join("speed_features_ref.py.json");
-    let status = Command::new(&python)
-        .arg(workspace_root().join("scripts/pyref/speed_features_ref.py"))
-        .arg(&input)
-        .args(&args)
-        .arg(&out)
-        .status()
-        .expect("python runs");
-    assert!(status.success(), "speed_features_ref.py failed: {status}");
-    let reference: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&out).expect("output")).expect("json");
+    let reference = run(&python, "speed_features_ref.py", &[&input], &args);
     // The filtered derivative, sample by sample.
     let accel_ref = floats(&reference["accel"]);
     let mut d = SpeedDerivative::new();

@@ -12,6 +12,9 @@
 
 use super::config::SegmentationConfig;
 use super::features::{event_features, FeatureVector, N_SIGNALS, N_TABLE1_FEATURES};
+
+/// Index of the exit acceleration, the one feature still growing while an event waits.
+const EXIT_ACCEL: usize = N_TABLE1_FEATURES + 2;
 use super::longitudinal::SpeedDerivative;
 
 /// What one sample did to the event.
@@ -38,13 +41,11 @@ pub enum EventStep {
     Discarded,
 }
 
-/// A kept event waiting for the end of its exit window.
+/// A kept event waiting for the end of its exit window: its features, the exit acceleration
+/// still a running maximum.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Pending {
-    table1: [f64; N_TABLE1_FEATURES],
-    approach_speed_max_mps: f64,
-    approach_decel_max_mps2: f64,
-    exit_accel_max_mps2: f64,
+    features: FeatureVector,
     start_time_s: f64,
     end_time_s: f64,
     samples: u32,
@@ -52,13 +53,8 @@ struct Pending {
 
 impl Pending {
     fn completed(&self) -> EventStep {
-        let mut features = [0.0; super::features::N_FEATURES];
-        features[..N_TABLE1_FEATURES].copy_from_slice(&self.table1);
-        features[N_TABLE1_FEATURES] = self.approach_speed_max_mps;
-        features[N_TABLE1_FEATURES + 1] = self.approach_decel_max_mps2;
-        features[N_TABLE1_FEATURES + 2] = self.exit_accel_max_mps2;
         EventStep::Completed {
-            features,
+            features: self.features,
             start_time_s: self.start_time_s,
             end_time_s: self.end_time_s,
             samples: self.samples,
@@ -154,7 +150,7 @@ impl EventAccumulator {
                 completed = Some(p.completed());
                 self.pending = None;
             } else {
-                p.exit_accel_max_mps2 = p.exit_accel_max_mps2.max(accel);
+                p.features[EXIT_ACCEL] = p.features[EXIT_ACCEL].max(accel);
             }
         }
         let step = if self.active {
@@ -164,14 +160,13 @@ impl EventAccumulator {
                     EventStep::Discarded
                 } else {
                     // The closing sample is in the exit window, and starts the next approach.
-                    let sum_max = event_features(&self.sum, &self.max, self.count, &[0.0; 3]);
-                    let mut table1 = [0.0; N_TABLE1_FEATURES];
-                    table1.copy_from_slice(&sum_max[..N_TABLE1_FEATURES]);
+                    let speed = [
+                        self.open_approach_speed_mps,
+                        self.approach_decel_max_mps2,
+                        self.open_accel_max_mps2.max(accel),
+                    ];
                     self.pending = Some(Pending {
-                        table1,
-                        approach_speed_max_mps: self.open_approach_speed_mps,
-                        approach_decel_max_mps2: self.approach_decel_max_mps2,
-                        exit_accel_max_mps2: self.open_accel_max_mps2.max(accel),
+                        features: event_features(&self.sum, &self.max, self.count, &speed),
                         start_time_s: self.start_time_s,
                         end_time_s: self.last_time_s,
                         samples: self.count,
