@@ -99,7 +99,21 @@ fn train_and_recognize_a_simulated_population() {
         let name = format!("driver_{k:03}.csv");
         std::fs::copy(pop.join(&name), bare.join(&name)).unwrap();
     }
+    // Four drivers are too few to cluster drivers (the default): refused, the option named, no
+    // model written; clustering the events, they train.
     let o = train(&bare, &d.join("bare.json"), None);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("cluster"), "{}", stderr(&o));
+    assert!(!d.join("bare.json").exists());
+    let o = steerfeel(&[
+        "train",
+        "--logs",
+        s(&bare),
+        "--out",
+        s(&d.join("bare.json")),
+        "--cluster",
+        "events",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("from 4 drivers"), "{}", stdout(&o));
     assert!(!stdout(&o).contains("latent truth"), "{}", stdout(&o));

@@ -7,8 +7,8 @@ use steerfeel_core::Style;
 use steerfeel_sim::population::DriverRun;
 use steerfeel_style::screening::screen_outliers;
 use steerfeel_style::{
-    score_drivers, train, DriverLog, FeatureSet, Model, PopulationScore, RecognizerMode,
-    TrainOptions, TrainReport,
+    score_drivers, train, DriverLog, Model, PopulationScore, RecognizerMode, TrainOptions,
+    TrainReport,
 };
 
 use crate::population::training_samples;
@@ -121,7 +121,8 @@ pub fn recognize_online(model: &Model, runs: &[DriverRun]) -> Online {
 }
 
 /// One seed's recognition: trained on one population, scored on new drivers, with the default
-/// driver features and the paper's, one-shot and continuous.
+/// driver features and the paper's pipeline (its features, FCM over events), one-shot and
+/// continuous.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SeedRecognition {
     /// Seed of the training population.
@@ -134,9 +135,9 @@ pub struct SeedRecognition {
     pub driver_once_vs_fcm: f64,
     /// Driver features, continuous, against the latent style.
     pub driver_continuous_vs_truth: f64,
-    /// The paper's features, one-shot, against the latent style.
+    /// The paper's pipeline, one-shot, against the latent style.
     pub paper_once_vs_truth: f64,
-    /// The paper's features, continuous, against the latent style.
+    /// The paper's pipeline, continuous, against the latent style.
     pub paper_continuous_vs_truth: f64,
     /// The ideal classifier (latent parameters, generating distributions) on the same drivers.
     pub ideal_vs_truth: Option<f64>,
@@ -149,16 +150,15 @@ pub fn recognize_seed(
     training_seed: u64,
     new_driver_seed: u64,
 ) -> Result<SeedRecognition, DemoError> {
-    let model = |features: FeatureSet| -> Result<Model, DemoError> {
-        let options = TrainOptions {
-            features,
-            ..train_options(training_seed)
-        };
+    let model = |options: TrainOptions| -> Result<Model, DemoError> {
         let samples = training_samples(training, &options.segmentation);
         Ok(train(&samples, &options)?.0)
     };
-    let driver = model(FeatureSet::Driver)?;
-    let paper = model(FeatureSet::Paper)?;
+    let driver = model(train_options(training_seed))?;
+    let paper = model(TrainOptions {
+        seed: training_seed,
+        ..TrainOptions::paper()
+    })?;
     let once = score_runs(&driver, new, RecognizerMode::Once);
     Ok(SeedRecognition {
         training_seed,

@@ -32,6 +32,7 @@ fn model() -> steerfeel_style::Model {
         &samples,
         &TrainOptions {
             features: steerfeel_style::FeatureSet::Paper,
+            cluster: steerfeel_style::ClusterUnit::Events,
             ..TrainOptions::default()
         },
     )
@@ -92,7 +93,8 @@ fn bench(c: &mut Criterion) {
     c.bench_function("recognizer/classify_one_event", |b| {
         b.iter(|| steerfeel_core::recognizer::classify(&cfg, black_box(&features)))
     });
-    // Offline training on 300 synthetic events (screening, scaling, PCA, FCM, 3000-epoch network).
+    // Offline training on 300 synthetic events of 28 drivers (screening, scaling, PCA, FCM of the
+    // drivers, 3000-epoch network).
     let mut rng = SplitMix64::new(5);
     let samples: Vec<TrainingSample> = (0..300)
         .map(|i| {
@@ -100,9 +102,10 @@ fn bench(c: &mut Criterion) {
             let lam = [1.6, 1.0, 0.6][s.index()] * (0.1 * rng.normal()).exp();
             let features =
                 std::array::from_fn(|j| (1.0 + j as f64 * 0.1) * lam * (0.05 * rng.normal()).exp());
+            // 28 drivers, each of one style (28 is a multiple of the style cycle's 4).
             TrainingSample {
                 features,
-                driver: None,
+                driver: Some((i % 28).to_string()),
                 truth: Some(s),
             }
         })

@@ -44,7 +44,7 @@ pub use recognize::{
 };
 pub use segment::{segment_events, Event};
 pub use steerfeel_core::recognizer::RecognizerMode;
-pub use train::{train, FeatureEffect, TrainOptions, TrainReport, TrainingSample};
+pub use train::{train, ClusterUnit, FeatureEffect, TrainOptions, TrainReport, TrainingSample};
 
 /// The style with the largest value (first on ties).
 pub fn argmax_style(values: &[f64; N_STYLES]) -> Style {

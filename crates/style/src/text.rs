@@ -170,13 +170,20 @@ pub fn train_text(r: &TrainReport) -> String {
     ));
     let c = &r.cluster_sizes;
     s.push_str(&format!(
-        "FCM clusters (c = 3, m = {}, {} iterations{}): aggressive {}, normal {}, conservative {}\n",
+        "FCM clusters (c = 3, m = {}, {} iterations{}{}): aggressive {}, normal {}, conservative {} events\n",
         r.options.fuzzifier_m,
         r.fcm_iterations,
         if r.fcm_converged {
             ""
         } else {
             ", not converged"
+        },
+        match r.driver_cluster_sizes {
+            Some(d) => format!(
+                ", of the drivers' mean points: {} / {} / {} drivers",
+                d.aggressive, d.normal, d.conservative
+            ),
+            None => ", of the events".to_string(),
         },
         c.aggressive,
         c.normal,

@@ -11,7 +11,7 @@ use steerfeel_core::Style;
 
 use crate::bpnn::{self, BpnnOptions, HiddenSizeRow};
 use crate::error::StyleError;
-use crate::fcm::{fcm, random_memberships};
+use crate::fcm::{fcm, memberships_of, random_memberships, FcmResult};
 use crate::model::{
     FcmParams, FeatureSet, Model, NetworkParams, ProjectionParams, ProjectionSource, Thresholds,
     MODEL_FORMAT_VERSION,
@@ -34,6 +34,21 @@ pub struct TrainingSample {
     pub truth: Option<Style>,
 }
 
+/// What Fuzzy C-Means clusters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ClusterUnit {
+    /// The drivers (default): each driver's mean projected point over their kept events is one
+    /// sample, and every event's memberships are then its distances to those clusters' centres.
+    /// A driver's events share a style, so the clusters split where the drivers differ, not
+    /// where the events' density does (which follows the road's curves). Needs every event's
+    /// driver id, and at least two drivers per cluster.
+    #[default]
+    Drivers,
+    /// Every event is one sample, as in the paper.
+    Events,
+}
+
 /// Training settings; `Default` gives the documented defaults.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TrainOptions {
@@ -50,6 +65,8 @@ pub struct TrainOptions {
     pub outlier_iqr_k: f64,
     /// PCA (default) or the paper's printed matrix.
     pub projection: ProjectionSource,
+    /// What FCM clusters: drivers (default) or events (the paper).
+    pub cluster: ClusterUnit,
     /// FCM fuzzifier m (default 2).
     pub fuzzifier_m: f64,
     /// FCM stop: Frobenius norm of the membership change (default 1e-6).
@@ -72,12 +89,25 @@ impl Default for TrainOptions {
             features: FeatureSet::Driver,
             outlier_iqr_k: 1.5,
             projection: ProjectionSource::Pca,
+            cluster: ClusterUnit::Drivers,
             fuzzifier_m: 2.0,
             fcm_tolerance: 1e-6,
             fcm_max_iterations: 1000,
             seed: 1,
             held_out_per_class: 20,
             bpnn: BpnnOptions::default(),
+        }
+    }
+}
+
+impl TrainOptions {
+    /// The paper's pipeline: its Table 1 features as measured, and FCM over the events; the
+    /// other settings are the defaults.
+    pub fn paper() -> Self {
+        TrainOptions {
+            features: FeatureSet::Paper,
+            cluster: ClusterUnit::Events,
+            ..TrainOptions::default()
         }
     }
 }
@@ -116,8 +146,11 @@ pub struct TrainReport {
     pub fcm_iterations: usize,
     /// Whether FCM met its tolerance.
     pub fcm_converged: bool,
-    /// FCM hard-label (argmax membership) counts per style.
+    /// FCM hard-label (argmax membership) counts per style, of the kept events.
     pub cluster_sizes: StyleCounts,
+    /// When FCM clustered drivers: how many drivers (with a kept event) each cluster holds, by
+    /// the argmax of the driver's own membership; `None` when it clustered events.
+    pub driver_cluster_sizes: Option<StyleCounts>,
     /// FCM centres in projected space, style order.
     pub cluster_centers: Vec<[f64; N_COMPONENTS]>,
     /// Cluster centroids in scaled feature space (u^m-weighted), style order; their feature sums
@@ -274,21 +307,44 @@ pub fn train(
         ProjectionSource::Pca => pca.retained_variance_ratio(),
         ProjectionSource::Paper => retained_by(&scaled, &pca, &matrix),
     };
-    // 4. FCM from seeded memberships.
-    let u0 = random_memberships(projected.len(), options.seed);
-    let fc = fcm(
-        &projected,
-        &u0,
-        options.fuzzifier_m,
-        options.fcm_tolerance,
-        options.fcm_max_iterations,
-    )?;
+    // 4. FCM from seeded memberships, over the events or over the drivers' mean points; the
+    //    events' memberships either way.
+    let run_fcm = |data: &[[f64; N_COMPONENTS]]| -> Result<FcmResult<N_COMPONENTS>, StyleError> {
+        fcm(
+            data,
+            &random_memberships(data.len(), options.seed),
+            options.fuzzifier_m,
+            options.fcm_tolerance,
+            options.fcm_max_iterations,
+        )
+    };
+    let (fc, event_memberships, driver_labels) = match options.cluster {
+        ClusterUnit::Events => {
+            let fc = run_fcm(&projected)?;
+            let u = fc.memberships.clone();
+            (fc, u, None)
+        }
+        ClusterUnit::Drivers => {
+            let points = driver_mean_points(&kept, &projected)?;
+            let fc = run_fcm(&points)?;
+            let u = projected
+                .iter()
+                .map(|y| memberships_of(y, &fc.centers, options.fuzzifier_m))
+                .collect();
+            let labels: Vec<usize> = fc
+                .memberships
+                .iter()
+                .map(|u| (0..N_STYLES).fold(0, |b, k| if u[k] > u[b] { k } else { b }))
+                .collect();
+            (fc, u, Some(labels))
+        }
+    };
     // 5. Name clusters by their centroid's intensity. The centroid is taken in the scaled feature
     //    feature space with FCM's own weights u^m (so it does not depend on the projection), and
     //    its intensity is the sum of its scaled features (unused ones are zero): the most intense is aggressive.
     let mut centroid10 = [[0.0; N_FEATURES]; N_STYLES];
     let mut weight = [0.0; N_STYLES];
-    for (z, u) in scaled.iter().zip(&fc.memberships) {
+    for (z, u) in scaled.iter().zip(&event_memberships) {
         for k in 0..N_STYLES {
             let w = u[k].powf(options.fuzzifier_m);
             weight[k] += w;
@@ -305,8 +361,7 @@ pub fn train(
     let mut order: Vec<usize> = (0..N_STYLES).collect();
     order.sort_by(|&a, &b| intensity[b].total_cmp(&intensity[a]));
     // order[style index] = cluster index: most intense first = aggressive.
-    let memberships: Vec<[f64; N_STYLES]> = fc
-        .memberships
+    let memberships: Vec<[f64; N_STYLES]> = event_memberships
         .iter()
         .map(|u| std::array::from_fn(|s| u[order[s]]))
         .collect();
@@ -316,6 +371,15 @@ pub fn train(
     let labels: Vec<Style> = memberships.iter().map(argmax_style).collect();
     let mut cluster_sizes = StyleCounts::default();
     labels.iter().for_each(|&s| cluster_sizes.add(s));
+    // The cluster each style name went to is order[style]; invert it for the drivers' labels.
+    let driver_cluster_sizes = driver_labels.map(|cl| {
+        let mut sizes = StyleCounts::default();
+        for c in cl {
+            let style = (0..N_STYLES).find(|&s| order[s] == c).unwrap_or(0);
+            sizes.add(Style::from_index(style).unwrap_or(Style::Normal));
+        }
+        sizes
+    });
     // Agreement with latent truth.
     let mut agree = 0usize;
     let mut with_truth = 0usize;
@@ -404,6 +468,7 @@ pub fn train(
         fcm_iterations: fc.iterations,
         fcm_converged: fc.converged,
         cluster_sizes,
+        driver_cluster_sizes,
         cluster_centers: centers,
         cluster_centroids_scaled,
         fcm_driver_agreement_with_truth: driver_agreement(&kept, &labels),
@@ -418,6 +483,51 @@ pub fn train(
         held_out_confusion,
     };
     Ok((model, report))
+}
+
+/// Each driver's mean projected point over their kept events, in the order drivers first
+/// appear. Every event must name its driver, and there must be enough drivers to cluster.
+fn driver_mean_points(
+    kept: &[&TrainingSample],
+    projected: &[[f64; N_COMPONENTS]],
+) -> Result<Vec<[f64; N_COMPONENTS]>, StyleError> {
+    let mut ids: Vec<&str> = Vec::new();
+    let mut sums: Vec<([f64; N_COMPONENTS], usize)> = Vec::new();
+    for (s, y) in kept.iter().zip(projected) {
+        let Some(id) = s.driver.as_deref() else {
+            return Err(options_err(
+                "cluster",
+                "clustering drivers needs every event's driver id, and an event has none; \
+                 cluster events instead",
+            ));
+        };
+        let j = match ids.iter().position(|&d| d == id) {
+            Some(j) => j,
+            None => {
+                ids.push(id);
+                sums.push(([0.0; N_COMPONENTS], 0));
+                ids.len() - 1
+            }
+        };
+        sums[j].0.iter_mut().zip(y).for_each(|(a, b)| *a += b);
+        sums[j].1 += 1;
+    }
+    // Two per cluster at least.
+    let needed = 2 * N_STYLES;
+    if ids.len() < needed {
+        return Err(options_err(
+            "cluster",
+            &format!(
+                "clustering drivers needs at least {needed} drivers with a kept event, found {}; \
+                 train on more drivers or cluster events",
+                ids.len()
+            ),
+        ));
+    }
+    Ok(sums
+        .iter()
+        .map(|(sum, n)| sum.map(|v| v / *n as f64))
+        .collect())
 }
 
 /// Plurality FCM label per driver against the driver's truth.

@@ -19,8 +19,7 @@ use steerfeel_sim::trace::recognizer_inputs;
 use steerfeel_sim::vehicle::{RoadSurface, VehicleParams};
 use steerfeel_style::rng::SplitMix64;
 use steerfeel_style::{
-    recognize_samples, segment_events, train, FeatureSet, Model, TrainOptions, TrainReport,
-    TrainingSample,
+    recognize_samples, segment_events, train, Model, TrainOptions, TrainReport, TrainingSample,
 };
 
 const TRAIN_DRIVERS: usize = 28;
@@ -71,11 +70,7 @@ fn fixture() -> &'static Fixture {
             }
         }
         let (model, report) = train(&samples, &options).expect("trains");
-        let paper = TrainOptions {
-            features: FeatureSet::Paper,
-            ..TrainOptions::default()
-        };
-        let (_, paper_report) = train(&samples, &paper).expect("trains");
+        let (_, paper_report) = train(&samples, &TrainOptions::paper()).expect("trains");
         let new = runs[TRAIN_DRIVERS..TRAIN_DRIVERS + NEW_DRIVERS]
             .iter()
             .map(|r| (r.params.style, recognizer_inputs(&r.trace)))

@@ -1,5 +1,7 @@
 //! Independent checks against Python reference implementations: our PCA against scikit-learn's,
-//! our FCM against scikit-fuzzy's `cmeans`, on the same data.
+//! our FCM against scikit-fuzzy's `cmeans` (over events and over drivers' mean points), the curve
+//! normalization and effect size against numpy and scipy, and the speed-choice features against
+//! a scipy implementation, on the same data.
 //!
 //! Python is `$STEERFEEL_PYREF_PYTHON` or `<workspace>/.venv-pyref/bin/python`, created by
 //! `scripts/setup-pyref.sh` (which `scripts/test.sh` runs first). Without it these tests are skipped
@@ -16,7 +18,8 @@ use steerfeel_core::recognizer::{N_FEATURES, N_SPEED_FEATURES, N_TABLE1_FEATURES
 use steerfeel_style::fcm::{fcm, random_memberships};
 use steerfeel_style::pca::{project, Pca};
 use steerfeel_style::scaler::MinMaxScaler;
-use steerfeel_style::segment_events;
+use steerfeel_style::screening::screen_outliers;
+use steerfeel_style::{segment_events, train, ClusterUnit, TrainOptions};
 use steerfeel_testkit::workspace_root;
 
 fn run(python: &Path, script: &str, args: &[&Path], extra: &[String]) -> serde_json::Value {
@@ -385,4 +388,128 @@ fn speed_choice_features_match_an_independent_scipy_implementation() {
         (1.2..1.6).contains(&first[1]) && (1.2..1.6).contains(&first[2]),
         "{first:?}"
     );
+}
+
+#[test]
+fn driver_clustering_matches_numpy_and_scikit_fuzzy() {
+    let Some(python) = steerfeel_testkit::require_or_skip(
+        steerfeel_testkit::Tool::PyrefPython,
+        "driver_clustering_matches_numpy_and_scikit_fuzzy",
+    ) else {
+        return;
+    };
+    // 160 events of 16 drivers (4 / 8 / 4), each driver's events of one style, interleaved so
+    // that drivers first appear in a mixed order.
+    let mut samples = common::synthetic_features([40, 80, 40], 5);
+    let per_style = [4usize, 8, 4];
+    let mut seen = [0usize; 3];
+    for s in samples.iter_mut() {
+        let style = s.truth.expect("synthetic truth");
+        let j = seen[style.index()];
+        seen[style.index()] += 1;
+        s.driver = Some(format!("{}-{}", style.name(), j % per_style[style.index()]));
+    }
+    let options = TrainOptions {
+        cluster: ClusterUnit::Drivers,
+        fcm_tolerance: 1e-9,
+        ..TrainOptions::paper()
+    };
+    let (model, report) = train(&samples, &options).expect("trains");
+    // The kept events and their projected points, as training computed them.
+    let inputs: Vec<_> = samples
+        .iter()
+        .map(|s| model.input_features(&s.features))
+        .collect();
+    let kept = screen_outliers(&inputs, options.outlier_iqr_k).kept;
+    assert_eq!(kept.len(), report.events_kept);
+    let points: Vec<[f64; 3]> = kept.iter().map(|&i| model.project(&inputs[i])).collect();
+    let drivers: Vec<&str> = kept
+        .iter()
+        .map(|&i| samples[i].driver.as_deref().expect("driver"))
+        .collect();
+    let mut first_seen: Vec<&str> = Vec::new();
+    for d in &drivers {
+        if !first_seen.contains(d) {
+            first_seen.push(d);
+        }
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let points_path = dir.path().join("points.csv");
+    let drivers_path = dir.path().join("drivers.txt");
+    let u0_path = dir.path().join("u0.csv");
+    write_rows(&points_path, &points);
+    std::fs::write(&drivers_path, drivers.join("\n") + "\n").expect("write");
+    write_rows(
+        &u0_path,
+        &random_memberships(first_seen.len(), options.seed),
+    );
+    let reference = run(
+        &python,
+        "driver_fcm_ref.py",
+        &[&points_path, &drivers_path, &u0_path],
+        &[
+            options.fuzzifier_m.to_string(),
+            options.fcm_tolerance.to_string(),
+            options.fcm_max_iterations.to_string(),
+        ],
+    );
+    // Our centres are in style order: find which of theirs each one is.
+    let theirs_c: Vec<Vec<f64>> = reference["centers"]
+        .as_array()
+        .expect("centers")
+        .iter()
+        .map(floats)
+        .collect();
+    let mut perm = [0usize; 3];
+    for (s, c) in model.fcm.centers.iter().enumerate() {
+        let dist = |t: &Vec<f64>| c.iter().zip(t).map(|(a, b)| (a - b).powi(2)).sum::<f64>();
+        perm[s] = (0..3)
+            .min_by(|&a, &b| dist(&theirs_c[a]).total_cmp(&dist(&theirs_c[b])))
+            .expect("3 clusters");
+        for d in 0..3 {
+            assert!(
+                (c[d] - theirs_c[perm[s]][d]).abs() < 1e-6,
+                "centre {s} dim {d}: {} vs {}",
+                c[d],
+                theirs_c[perm[s]][d]
+            );
+        }
+    }
+    let mut sorted = perm;
+    sorted.sort_unstable();
+    assert_eq!(
+        sorted,
+        [0, 1, 2],
+        "cluster correspondence must be a permutation"
+    );
+    // Every kept event's memberships, from the model's centres.
+    let event_u = reference["event_u"].as_array().expect("event_u");
+    assert_eq!(event_u.len(), kept.len());
+    let mut worst = 0.0f64;
+    for (row, &i) in event_u.iter().zip(&kept) {
+        let theirs = floats(row);
+        let (_, ours) = model.fcm_label_of(&inputs[i]);
+        for s in 0..3 {
+            worst = worst.max((ours[s] - theirs[perm[s]]).abs());
+        }
+    }
+    println!(
+        "max event membership difference {worst:e}; iterations ours {} skfuzzy {}",
+        report.fcm_iterations, reference["iterations"]
+    );
+    assert!(worst < 1e-6, "max membership difference {worst}");
+    // Drivers per cluster, from their own memberships.
+    let mut counts = [0usize; 3];
+    for row in reference["driver_u"].as_array().expect("driver_u") {
+        let u = floats(row);
+        let best = (0..3).fold(0, |b, k| if u[k] > u[b] { k } else { b });
+        counts[(0..3).find(|&s| perm[s] == best).expect("mapped")] += 1;
+    }
+    let ours = report.driver_cluster_sizes.expect("drivers clustered");
+    assert_eq!(
+        [ours.aggressive, ours.normal, ours.conservative],
+        counts,
+        "drivers per cluster"
+    );
+    assert_eq!(counts.iter().sum::<usize>(), first_seen.len());
 }

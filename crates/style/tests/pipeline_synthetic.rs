@@ -14,12 +14,10 @@ use steerfeel_style::{bpnn, train, Model, StyleError, TrainOptions};
 
 /// The paper's features: these synthetic events are three clusters of feature vectors with no
 /// vehicle behind them (their mean lateral acceleration and yaw rate do not describe a curve), so
-/// the curve normalization, which reads the radius from those two, does not apply to them.
+/// the curve normalization, which reads the radius from those two, does not apply to them. They
+/// name no driver either, so FCM clusters the events, as in the paper.
 fn paper() -> TrainOptions {
-    TrainOptions {
-        features: steerfeel_style::FeatureSet::Paper,
-        ..TrainOptions::default()
-    }
+    TrainOptions::paper()
 }
 
 fn data() -> Vec<steerfeel_style::TrainingSample> {

@@ -55,11 +55,7 @@ fn samples(runs: &[DriverRun], options: &TrainOptions) -> Vec<TrainingSample> {
     out
 }
 
-fn scores(train_runs: &[DriverRun], new_runs: &[DriverRun], features: FeatureSet) -> Scores {
-    let options = TrainOptions {
-        features,
-        ..TrainOptions::default()
-    };
+fn scores(train_runs: &[DriverRun], new_runs: &[DriverRun], options: TrainOptions) -> Scores {
     let (model, report) = train(&samples(train_runs, &options), &options).expect("trains");
     let inputs: Vec<_> = new_runs
         .iter()
@@ -103,9 +99,16 @@ fn results() -> &'static Vec<SeedResult> {
                     .expect("drives");
                 let r = SeedResult {
                     seed,
-                    driver: scores(&train_runs, &new_runs, FeatureSet::Driver),
-                    curve: scores(&train_runs, &new_runs, FeatureSet::Curve),
-                    paper: scores(&train_runs, &new_runs, FeatureSet::Paper),
+                    driver: scores(&train_runs, &new_runs, TrainOptions::default()),
+                    curve: scores(
+                        &train_runs,
+                        &new_runs,
+                        TrainOptions {
+                            features: FeatureSet::Curve,
+                            ..TrainOptions::default()
+                        },
+                    ),
+                    paper: scores(&train_runs, &new_runs, TrainOptions::paper()),
                 };
                 let line = |name: &str, s: &Scores| {
                     let after: Vec<String> = s
@@ -201,12 +204,9 @@ fn continuous_mode_gains_with_the_events_seen() {
     assert!(all >= first, "{first} -> {all}");
 }
 
-// Bar missed (issue 11) on one seed: with the driver features (the default since 2026-12-22)
-// one-shot against the FCM labels 0.90 / 0.85 / 0.95 / 0.90 / 0.95 on seeds 21-25 (seed 22 below
-// 0.90); with the curve features 0.95 / 0.85 / 1.00 / 1.00 / 1.00 since the torque-aware driver
-// (2026-12-18), 0.90-1.00 on every seed with the earlier servo driver. Not loosened.
+// Since FCM clusters the drivers (2026-12-22) one-shot against the FCM labels is 1.00 on every
+// seed; before, with the events clustered, 0.90 / 0.85 / 0.95 / 0.90 / 0.95 (seed 22 below 0.90).
 #[test]
-#[ignore = "issue 11 bar missed: one-shot vs FCM 0.85 on seed 22 (bar 0.90); crates/style/README.md"]
 fn one_shot_agrees_with_the_fcm_labels_on_every_seed() {
     // The paper's own bar (its 95 % was against FCM labels), issue 11: at least 0.90.
     for s in results() {
@@ -215,28 +215,35 @@ fn one_shot_agrees_with_the_fcm_labels_on_every_seed() {
     }
 }
 
-// Bars missed (issue 11), measured on seeds 21-25 on the ECU's signals with the torque-aware
-// driver and the driver features (the default since 2026-12-22): one-shot against truth mean
-// 0.74 (0.55 / 0.65 / 0.75 / 0.90 / 0.85; bars: mean 0.80, none below 0.65), continuous mean
-// 0.91 (0.75 / 0.95 / 1.00 / 0.95 / 0.90; bar 0.95). The curve features: 0.70 and 0.84; the
-// paper's: 0.59 and 0.62. The ideal classifier: 1.00, 1.00, 1.00, 1.00, 0.95. Not loosened
-// (crates/style/README.md).
 #[test]
-#[ignore = "issue 11 bars missed: one-shot vs truth mean 0.74 (bar 0.80), lowest 0.55 (bar 0.65), continuous 0.91 (bar 0.95); crates/style/README.md"]
-fn recognition_meets_the_issues_bars_against_truth() {
-    let r = results();
-    let mut missed = Vec::new();
-    let once: Vec<f64> = r.iter().map(|s| s.driver.once.accuracy_vs_truth).collect();
+fn one_shot_meets_the_issues_bars_against_truth() {
+    // Issue 11: mean at least 0.80 over the seeds, none below 0.65.
+    let once: Vec<f64> = results()
+        .iter()
+        .map(|s| s.driver.once.accuracy_vs_truth)
+        .collect();
     let m = mean(once.iter().copied());
     let lowest = once.iter().copied().fold(f64::INFINITY, f64::min);
-    if m < 0.80 || lowest < 0.65 {
-        missed.push(format!(
-            "one-shot vs truth: mean {m:.3} (bar 0.80), lowest {lowest:.2} (bar 0.65)"
-        ));
-    }
-    let cont = mean(r.iter().map(|s| s.driver.continuous.accuracy_vs_truth));
-    if cont < 0.95 {
-        missed.push(format!("continuous vs truth: mean {cont:.3} (bar 0.95)"));
-    }
-    assert!(missed.is_empty(), "{missed:#?}");
+    println!("one-shot vs truth: {once:?}, mean {m:.3}, lowest {lowest:.2}");
+    assert!(m >= 0.80, "mean {m:.3} (bar 0.80)");
+    assert!(lowest >= 0.65, "lowest {lowest:.2} (bar 0.65)");
+}
+
+// Bar missed (issue 11), measured on seeds 21-25 on the ECU's signals with the torque-aware
+// driver, the driver features and FCM over the drivers (the defaults since 2026-12-22):
+// continuous mean 0.89 (0.85 / 0.95 / 1.00 / 0.85 / 0.80; bar 0.95). FCM itself puts 4-18 % of
+// the training drivers in another style's cluster, and the whole course's evidence cannot do
+// better than the clusters. Not loosened (crates/style/README.md).
+#[test]
+#[ignore = "issue 11 bar missed: continuous vs truth mean 0.89 (bar 0.95); crates/style/README.md"]
+fn continuous_meets_the_issues_bar_against_truth() {
+    let cont = mean(
+        results()
+            .iter()
+            .map(|s| s.driver.continuous.accuracy_vs_truth),
+    );
+    assert!(
+        cont >= 0.95,
+        "continuous vs truth: mean {cont:.3} (bar 0.95)"
+    );
 }

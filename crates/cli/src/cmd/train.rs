@@ -5,22 +5,22 @@ use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 use steerfeel_io::write_atomic;
 use steerfeel_style::text::train_text;
-use steerfeel_style::{train_from_dir, FeatureSet, ProjectionSource, TrainOptions};
+use steerfeel_style::{train_from_dir, ClusterUnit, FeatureSet, ProjectionSource, TrainOptions};
 
 /// Shown at the end of `--help`.
 const EXAMPLES: &str = "Examples:
   steerfeel population --drivers 40 --seed 1 --out pop
   steerfeel train --logs pop --out model.json
   steerfeel train --logs pop --out model.json --seed 7 --projection paper --report train.json
-  steerfeel train --logs pop --out paper-model.json --features paper";
+  steerfeel train --logs pop --out paper-model.json --features paper --cluster events";
 
 /// Arguments of `train`.
 ///
 /// Reads every log listed in DIR/truth.csv (our column names, SI), segments steering events,
 /// normalizes each feature against the population on a curve of the event's radius (unless
-/// --features paper), screens outliers, min-max scales, projects to 3D, clusters with Fuzzy
-/// C-Means (c = 3, m = 2)
-/// and trains the 3-10-3 network on the membership degrees, holding out 20 events per cluster.
+/// --features paper), screens outliers, min-max scales, projects to 3D, clusters the drivers'
+/// mean points (or, with --cluster events, the events) with Fuzzy C-Means (c = 3, m = 2), and
+/// trains the 3-10-3 network on the events' membership degrees, holding out 20 events per cluster.
 /// The latent styles of truth.csv are only reported (FCM-vs-truth agreement), never trained on.
 #[derive(Args)]
 #[command(verbatim_doc_comment, after_help = EXAMPLES)]
@@ -43,6 +43,10 @@ pub struct TrainArgs {
     /// Projection to 3D: PCA fitted to the data, or the paper's printed matrix.
     #[arg(long, value_enum, default_value_t = ProjectionArg::Pca)]
     projection: ProjectionArg,
+    /// What Fuzzy C-Means clusters: each driver's mean point over their events (the default; a
+    /// driver's events share a style), or every event (the paper).
+    #[arg(long, value_enum, default_value_t = ClusterArg::Drivers)]
+    cluster: ClusterArg,
     /// Event opening threshold on |steering-wheel angle| in degrees (closing is 1 deg lower).
     #[arg(long)]
     event_threshold_deg: Option<f64>,
@@ -79,6 +83,15 @@ pub enum ProjectionArg {
     Paper,
 }
 
+/// Clustering choice on the command line.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum ClusterArg {
+    /// The drivers' mean points.
+    Drivers,
+    /// Every event, as in the paper.
+    Events,
+}
+
 /// Runs `train`.
 pub fn run(args: &TrainArgs) -> Result<()> {
     let mut segmentation = TrainOptions::default().segmentation;
@@ -109,6 +122,10 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         projection: match args.projection {
             ProjectionArg::Pca => ProjectionSource::Pca,
             ProjectionArg::Paper => ProjectionSource::Paper,
+        },
+        cluster: match args.cluster {
+            ClusterArg::Drivers => ClusterUnit::Drivers,
+            ClusterArg::Events => ClusterUnit::Events,
         },
         ..TrainOptions::default()
     };

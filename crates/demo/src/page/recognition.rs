@@ -16,11 +16,23 @@ pub fn recognition_section(r: &mut Report, s: &Summary, offline: &Offline, onlin
     let o = &s.offline;
     let seg = steerfeel_core::recognizer::SegmentationConfig::default();
     let sec = r.section("Driving-style recognition (paper §2, Figs. 2-3)");
+    let clustered = match o.driver_cluster_sizes {
+        Some(d) => format!(
+            "FCM clustered the drivers' mean points (a driver's events share a style; the paper \
+             clusters the events) and converged in {} iterations to {} aggressive, {} normal and \
+             {} conservative drivers; by their memberships to those clusters",
+            o.fcm_iterations, d.aggressive, d.normal, d.conservative
+        ),
+        None => format!(
+            "FCM clustered the events and converged in {} iterations",
+            o.fcm_iterations
+        ),
+    };
     sec.paragraph(format!(
         "{} steering events (|steering-wheel angle| above {:.0} deg for at least {:.1} s) from {} \
          drivers; screening kept {}. The three principal components keep {:.1} % of the scaled \
-         variance. FCM converged in {} iterations to clusters of {} aggressive, {} normal and {} \
-         conservative events, named by their centroid's intensity; {:.1} % of the kept events \
+         variance. {clustered}, the events fall into {} aggressive, {} normal and {} \
+         conservative, named by their centroid's intensity; {:.1} % of the kept events \
          carry their driver's latent style.",
         o.events_total,
         seg.on_threshold_rad.to_degrees(),
@@ -28,7 +40,6 @@ pub fn recognition_section(r: &mut Report, s: &Summary, offline: &Offline, onlin
         s.population.drivers,
         o.events_kept,
         100.0 * o.retained_variance_ratio,
-        o.fcm_iterations,
         o.cluster_sizes.aggressive,
         o.cluster_sizes.normal,
         o.cluster_sizes.conservative,
@@ -239,7 +250,8 @@ fn against_truth(sec: &mut steerfeel_report::Section, s: &Summary, online: &Onli
     ])
     .with_caption(
         "Recognition trained on each population and scored on its new drivers, with the \
-         driver features (the default) and the paper's Table 1 features, against the \
+         driver features and FCM over the drivers (the defaults) and the paper's pipeline (Table \
+         1 features, FCM over the events), against the \
          drivers' latent style and against the FCM labels (issue 11's bars: one-shot mean 80 %, \
          none below 65 %; continuous 95 %; against FCM 90 %). The last row is the mean.",
     );

@@ -168,6 +168,7 @@ impl Summary {
                 fcm_iterations: r.fcm_iterations,
                 fcm_converged: r.fcm_converged,
                 cluster_sizes: r.cluster_sizes,
+                driver_cluster_sizes: r.driver_cluster_sizes,
                 fcm_agreement_with_truth: r.fcm_agreement_with_truth,
                 truth_vs_fcm_confusion: r.truth_vs_fcm_confusion,
                 training_samples: r.training_samples,

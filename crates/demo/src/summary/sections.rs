@@ -40,8 +40,10 @@ pub struct OfflineSummary {
     pub fcm_iterations: usize,
     /// FCM met its tolerance.
     pub fcm_converged: bool,
-    /// FCM hard-label counts.
+    /// FCM hard-label counts of the kept events.
     pub cluster_sizes: StyleCounts,
+    /// Drivers per cluster when FCM clustered the drivers' mean points (the default).
+    pub driver_cluster_sizes: Option<StyleCounts>,
     /// Fraction of kept events whose FCM label equals their driver's latent style.
     pub fcm_agreement_with_truth: Option<f64>,
     /// Latent truth (rows) against FCM label (columns).
