@@ -81,11 +81,7 @@ fn trained_paper() -> &'static (tempfile::TempDir, Model) {
     TRAINED.get_or_init(|| {
         let dir = tempfile::tempdir().expect("tmp");
         write_population(dir.path(), 32, 1, Noise::default());
-        let options = TrainOptions {
-            features: FeatureSet::Paper,
-            ..TrainOptions::default()
-        };
-        let (model, _) = train_from_dir(dir.path(), &options).expect("trains");
+        let (model, _) = train_from_dir(dir.path(), &TrainOptions::paper()).expect("trains");
         (dir, model)
     })
 }
@@ -155,12 +151,11 @@ fn one_shot_recognizes_new_drivers_like_their_fcm_labels() {
     assert!(noisy.accuracy_vs_fcm >= 0.85);
 }
 
-// Bar missed with the curve-normalized features on this kinematic stand-in: the sensor noise
-// costs 0.10 against truth (1.00 -> 0.90; two of 20 drivers near a boundary), against a bar of
-// 0.05. (On the simulator it costs nothing: `e2e_sim::sensor_noise_costs_at_most_five_points`.)
-// With the paper's features the bar holds (next test). Not loosened.
+// With FCM over the events this bar was missed on this kinematic stand-in: the sensor noise cost
+// the curve features 0.10 against truth (1.00 -> 0.90; two of 20 drivers near a boundary). With
+// FCM over the drivers (the default since 2026-12-22) it costs 0.05 (1.00 -> 0.95), at the bar.
+// (On the simulator it costs nothing: `e2e_sim::sensor_noise_costs_at_most_five_points`.)
 #[test]
-#[ignore = "bar missed: on the synthetic stand-in, noise costs the curve features 0.10 against truth (bar 0.05)"]
 fn sensor_noise_costs_the_curve_features_at_most_five_points() {
     let (score, noisy) = one_shot_scores(&trained().1);
     check_noise(&score, &noisy);
