@@ -92,6 +92,46 @@ fn train_and_recognize_a_simulated_population() {
         std::fs::read(&model2).unwrap()
     );
 
+    // What FCM clusters: the drivers by default, the events with `--features paper` (the
+    // paper's pipeline), and what `--cluster` says when given.
+    assert_eq!(r["options"]["cluster"], "drivers");
+    assert!(
+        r["driver_cluster_sizes"].is_object(),
+        "{}",
+        r["driver_cluster_sizes"]
+    );
+    for (extra, want) in [
+        (&["--features", "paper"][..], "events"),
+        (
+            &["--features", "paper", "--cluster", "drivers"][..],
+            "drivers",
+        ),
+        (&["--cluster", "events"][..], "events"),
+    ] {
+        let out = d.join("cluster.json");
+        let rep = d.join("cluster-report.json");
+        let mut args = vec![
+            "train",
+            "--logs",
+            s(&pop),
+            "--out",
+            s(&out),
+            "--report",
+            s(&rep),
+        ];
+        args.extend_from_slice(extra);
+        let o = steerfeel(&args);
+        assert!(o.status.success(), "{extra:?}: {}", stderr(&o));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&rep).unwrap()).unwrap();
+        assert_eq!(v["options"]["cluster"], want, "{extra:?}");
+        assert_eq!(
+            v["driver_cluster_sizes"].is_null(),
+            want == "events",
+            "{extra:?}"
+        );
+    }
+
     // A directory of logs without truth.csv trains too, without agreement figures.
     let bare = d.join("bare");
     std::fs::create_dir_all(&bare).unwrap();

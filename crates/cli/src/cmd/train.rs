@@ -12,7 +12,8 @@ const EXAMPLES: &str = "Examples:
   steerfeel population --drivers 40 --seed 1 --out pop
   steerfeel train --logs pop --out model.json
   steerfeel train --logs pop --out model.json --seed 7 --projection paper --report train.json
-  steerfeel train --logs pop --out paper-model.json --features paper --cluster events";
+  steerfeel train --logs pop --out paper-model.json --features paper
+  steerfeel train --logs pop --out m.json --features paper --cluster drivers";
 
 /// Arguments of `train`.
 ///
@@ -43,10 +44,11 @@ pub struct TrainArgs {
     /// Projection to 3D: PCA fitted to the data, or the paper's printed matrix.
     #[arg(long, value_enum, default_value_t = ProjectionArg::Pca)]
     projection: ProjectionArg,
-    /// What Fuzzy C-Means clusters: each driver's mean point over their events (the default; a
-    /// driver's events share a style), or every event (the paper).
-    #[arg(long, value_enum, default_value_t = ClusterArg::Drivers)]
-    cluster: ClusterArg,
+    /// What Fuzzy C-Means clusters: each driver's mean point over their events (a driver's
+    /// events share a style), or every event (the paper). Default: drivers, or events with
+    /// --features paper, so that `--features paper` alone is the paper's pipeline.
+    #[arg(long, value_enum)]
+    cluster: Option<ClusterArg>,
     /// Event opening threshold on |steering-wheel angle| in degrees (closing is 1 deg lower).
     #[arg(long)]
     event_threshold_deg: Option<f64>,
@@ -123,9 +125,10 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             ProjectionArg::Pca => ProjectionSource::Pca,
             ProjectionArg::Paper => ProjectionSource::Paper,
         },
-        cluster: match args.cluster {
-            ClusterArg::Drivers => ClusterUnit::Drivers,
-            ClusterArg::Events => ClusterUnit::Events,
+        cluster: match (args.cluster, args.features) {
+            (Some(ClusterArg::Drivers), _) => ClusterUnit::Drivers,
+            (Some(ClusterArg::Events), _) | (None, FeaturesArg::Paper) => ClusterUnit::Events,
+            (None, _) => ClusterUnit::Drivers,
         },
         ..TrainOptions::default()
     };
