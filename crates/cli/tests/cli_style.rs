@@ -143,7 +143,7 @@ fn train_and_recognize_a_simulated_population() {
     // model written; clustering the events, they train.
     let o = train(&bare, &d.join("bare.json"), None);
     assert!(!o.status.success());
-    assert!(stderr(&o).contains("cluster"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("clustering drivers"), "{}", stderr(&o));
     assert!(!d.join("bare.json").exists());
     let o = steerfeel(&[
         "train",
@@ -361,6 +361,20 @@ fn bad_logs_and_models(d: &Path, model: &Path, good_log: &Path) {
     let o = train(&pop, &out, Some(&rep));
     fails_with(&o, &["b.csv:11", "`abc`"]);
     assert!(!out.exists() && !rep.exists());
+
+    // A truth.csv that lists a driver twice, or a driver without an id: refused, line named.
+    for (truth, needle) in [
+        (
+            "driver,style,log\n0,normal,a.csv\n0,aggressive,b.csv\n",
+            "truth.csv:3",
+        ),
+        ("driver,style,log\n,normal,a.csv\n", "truth.csv:2"),
+    ] {
+        std::fs::write(pop.join("truth.csv"), truth).unwrap();
+        let o = train(&pop, &out, Some(&rep));
+        fails_with(&o, &[needle, "`driver`"]);
+        assert!(!out.exists() && !rep.exists());
+    }
 
     // A population directory that does not exist: the path and the OS reason, each once.
     let missing = d.join("no-such-population");

@@ -28,16 +28,9 @@ fn model() -> steerfeel_style::Model {
             }
         })
         .collect();
-    let mut model = train(
-        &samples,
-        &TrainOptions {
-            features: steerfeel_style::FeatureSet::Paper,
-            cluster: steerfeel_style::ClusterUnit::Events,
-            ..TrainOptions::default()
-        },
-    )
-    .expect("bench model trains")
-    .0;
+    let mut model = train(&samples, &TrainOptions::paper())
+        .expect("bench model trains")
+        .0;
     // Keep the stream's 1.6 s events (the default minimum is 2 s): an event every 2 s is the
     // worst case this bench measures.
     model.thresholds.min_duration_s = 0.2;

@@ -82,8 +82,18 @@ pub fn read_truth(dir: &Path) -> Result<Vec<TruthRow>, StyleError> {
                 })?)
             }
         };
+        let driver = get(ci);
+        if driver.is_empty() {
+            return Err(err(line, "column `driver` is empty".into()));
+        }
+        if rows.iter().any(|r: &TruthRow| r.driver == driver) {
+            return Err(err(
+                line,
+                format!("column `driver`: `{driver}` is listed twice (one row per driver)"),
+            ));
+        }
         rows.push(TruthRow {
-            driver: get(ci),
+            driver,
             style: Some(style),
             log: dir.join(log),
             ideal_style,

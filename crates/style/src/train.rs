@@ -318,11 +318,11 @@ pub fn train(
             options.fcm_max_iterations,
         )
     };
-    let (fc, event_memberships, driver_labels) = match options.cluster {
+    let (fc, event_memberships) = match options.cluster {
         ClusterUnit::Events => {
             let fc = run_fcm(&projected)?;
             let u = fc.memberships.clone();
-            (fc, u, None)
+            (fc, u)
         }
         ClusterUnit::Drivers => {
             let points = driver_mean_points(&kept, &projected)?;
@@ -331,17 +331,13 @@ pub fn train(
                 .iter()
                 .map(|y| memberships_of(y, &fc.centers, options.fuzzifier_m))
                 .collect();
-            let labels: Vec<usize> = fc
-                .memberships
-                .iter()
-                .map(|u| (0..N_STYLES).fold(0, |b, k| if u[k] > u[b] { k } else { b }))
-                .collect();
-            (fc, u, Some(labels))
+            (fc, u)
         }
     };
     // 5. Name clusters by their centroid's intensity. The centroid is taken in the scaled feature
-    //    feature space with FCM's own weights u^m (so it does not depend on the projection), and
-    //    its intensity is the sum of its scaled features (unused ones are zero): the most intense is aggressive.
+    //    space with the events' weights u^m (their memberships, to the driver clusters by
+    //    default), so it does not depend on the projection, and its intensity is the sum of its
+    //    scaled features (unused ones are zero): the most intense is aggressive.
     let mut centroid10 = [[0.0; N_FEATURES]; N_STYLES];
     let mut weight = [0.0; N_STYLES];
     for (z, u) in scaled.iter().zip(&event_memberships) {
@@ -371,12 +367,11 @@ pub fn train(
     let labels: Vec<Style> = memberships.iter().map(argmax_style).collect();
     let mut cluster_sizes = StyleCounts::default();
     labels.iter().for_each(|&s| cluster_sizes.add(s));
-    // The cluster each style name went to is order[style]; invert it for the drivers' labels.
-    let driver_cluster_sizes = driver_labels.map(|cl| {
+    // The drivers' own memberships, in style order as the events' are.
+    let driver_cluster_sizes = (options.cluster == ClusterUnit::Drivers).then(|| {
         let mut sizes = StyleCounts::default();
-        for c in cl {
-            let style = (0..N_STYLES).find(|&s| order[s] == c).unwrap_or(0);
-            sizes.add(Style::from_index(style).unwrap_or(Style::Normal));
+        for u in &fc.memberships {
+            sizes.add(argmax_style(&std::array::from_fn(|s| u[order[s]])));
         }
         sizes
     });
@@ -491,7 +486,7 @@ fn driver_mean_points(
     kept: &[&TrainingSample],
     projected: &[[f64; N_COMPONENTS]],
 ) -> Result<Vec<[f64; N_COMPONENTS]>, StyleError> {
-    let mut ids: Vec<&str> = Vec::new();
+    let mut index: std::collections::HashMap<&str, usize> = Default::default();
     let mut sums: Vec<([f64; N_COMPONENTS], usize)> = Vec::new();
     for (s, y) in kept.iter().zip(projected) {
         let Some(id) = s.driver.as_deref() else {
@@ -501,28 +496,21 @@ fn driver_mean_points(
                  cluster events instead",
             ));
         };
-        let j = match ids.iter().position(|&d| d == id) {
-            Some(j) => j,
-            None => {
-                ids.push(id);
-                sums.push(([0.0; N_COMPONENTS], 0));
-                ids.len() - 1
-            }
-        };
+        let j = *index.entry(id).or_insert_with(|| {
+            sums.push(([0.0; N_COMPONENTS], 0));
+            sums.len() - 1
+        });
         sums[j].0.iter_mut().zip(y).for_each(|(a, b)| *a += b);
         sums[j].1 += 1;
     }
     // Two per cluster at least.
     let needed = 2 * N_STYLES;
-    if ids.len() < needed {
-        return Err(options_err(
-            "cluster",
-            &format!(
-                "clustering drivers needs at least {needed} drivers with a kept event, found {}; \
-                 train on more drivers or cluster events",
-                ids.len()
-            ),
-        ));
+    if sums.len() < needed {
+        return Err(StyleError::NotEnoughSamples {
+            stage: "clustering drivers (drivers with a kept event; or cluster events)".into(),
+            needed,
+            found: sums.len(),
+        });
     }
     Ok(sums
         .iter()

@@ -192,10 +192,10 @@ fn offline_training_on_simulated_drivers() {
     }
     // The FCM labels follow the latent styles better than chance per event and per driver.
     // regression guard: the bar it stands for is "better than chance" (1/3 for three styles);
-    // 0.45 holds today's level, measured 0.50 per event and 0.50 per driver with the current
-    // driver model (normal and conservative drivers mix; aggressive ones are found). A drop
-    // below 0.45 means the driver model or the pipeline changed, not that the criterion failed.
-    // The README reports the figures and the paper projection's higher agreement.
+    // 0.45 held the level measured with the paper's features and an earlier driver model (0.50
+    // per event and per driver). With the defaults (driver features, FCM over the drivers) it
+    // measures 0.81 per event and 0.93 per driver. A drop below 0.45 means the driver model or
+    // the pipeline changed, not that the criterion failed. The style README reports the figures.
     let chance = 1.0 / 3.0;
     let (per_event, per_driver) = (
         r.fcm_agreement_with_truth.unwrap_or(0.0),
@@ -238,14 +238,15 @@ fn one_shot_scores() -> ((f64, f64), (f64, f64), f64) {
 fn one_shot_on_new_drivers_and_under_sensor_noise() {
     let ((fcm, truth), _, shift) = one_shot_scores();
     // The README's bar for one-shot recognition of new drivers: >= 90 % against the FCM labels
-    // (measured 1.00 with the curve-normalized features on the realistic plant; 1.00 with the
-    // paper's there, 0.90 with the paper's on the ideal plant).
+    // (measured 1.00 with the defaults, driver features and FCM over the drivers, on the
+    // realistic plant; 0.90 with FCM over the events; 0.90 with the paper's on the ideal plant).
     assert!(fcm >= 0.90, "vs FCM {fcm}");
     // Latent styles overlap on purpose; the honest figure is reported above. Always answering
     // "normal" would score 0.5, so the criterion is "better than always normal".
     // regression guard: 0.6 was the measured value with the paper's features on the ideal plant
-    // (12 of 20 drivers; 0.70 on the realistic one; 0.95 with the curve normalization), above
-    // the 0.5 bar it stands for; a drop means the driver model or the pipeline changed.
+    // (12 of 20 drivers; 0.70 on the realistic one; 0.90 with the defaults, driver features and
+    // FCM over the drivers), above the 0.5 bar it stands for; a drop means the driver model or
+    // the pipeline changed.
     assert!(truth > 0.5, "vs truth {truth}");
     assert!(
         truth >= 0.6,

@@ -85,6 +85,34 @@ fn structured_data(n: usize) -> Vec<[f64; N_FEATURES]> {
         .collect()
 }
 
+/// Which of the reference's cluster centres each of ours is (nearest), checking that every
+/// coordinate agrees within `tol` and that the correspondence is a permutation.
+fn match_centres(ours: &[[f64; 3]], theirs: &[Vec<f64>], tol: f64) -> [usize; 3] {
+    let mut perm = [0usize; 3];
+    for (k, c) in ours.iter().enumerate() {
+        let dist = |t: &Vec<f64>| c.iter().zip(t).map(|(a, b)| (a - b).powi(2)).sum::<f64>();
+        perm[k] = (0..3)
+            .min_by(|&a, &b| dist(&theirs[a]).total_cmp(&dist(&theirs[b])))
+            .expect("3 clusters");
+        for d in 0..3 {
+            assert!(
+                (c[d] - theirs[perm[k]][d]).abs() < tol,
+                "centre {k} dim {d}: {} vs {}",
+                c[d],
+                theirs[perm[k]][d]
+            );
+        }
+    }
+    let mut sorted = perm;
+    sorted.sort_unstable();
+    assert_eq!(
+        sorted,
+        [0, 1, 2],
+        "cluster correspondence must be a permutation"
+    );
+    perm
+}
+
 #[test]
 fn pca_matches_scikit_learn() {
     let Some(python) = steerfeel_testkit::require_or_skip(
@@ -175,26 +203,7 @@ fn fcm_matches_scikit_fuzzy_cmeans_from_the_same_start() {
     // floating-point summation order over many iterations).
     let centers = reference["centers"].as_array().expect("centers");
     let theirs_c: Vec<Vec<f64>> = centers.iter().map(floats).collect();
-    let mut perm = [0usize; 3];
-    for (k, c) in ours.centers.iter().enumerate() {
-        let dist = |t: &Vec<f64>| c.iter().zip(t).map(|(a, b)| (a - b).powi(2)).sum::<f64>();
-        perm[k] = (0..3)
-            .min_by(|&a, &b| dist(&theirs_c[a]).total_cmp(&dist(&theirs_c[b])))
-            .expect("3 clusters");
-        for d in 0..3 {
-            assert!(
-                (c[d] - theirs_c[perm[k]][d]).abs() < 1e-6,
-                "centre {k} dim {d}"
-            );
-        }
-    }
-    let mut sorted = perm;
-    sorted.sort_unstable();
-    assert_eq!(
-        sorted,
-        [0, 1, 2],
-        "cluster correspondence must be a permutation"
-    );
+    let perm = match_centres(&ours.centers, &theirs_c, 1e-6);
     let u = reference["u"].as_array().expect("u");
     let mut worst = 0.0f64;
     for (i, row) in u.iter().enumerate() {
@@ -398,10 +407,14 @@ fn driver_clustering_matches_numpy_and_scikit_fuzzy() {
     ) else {
         return;
     };
-    // 160 events of 16 drivers (4 / 8 / 4), each driver's events of one style, interleaved so
-    // that drivers first appear in a mixed order.
-    let mut samples = common::synthetic_features([40, 80, 40], 5);
-    let per_style = [4usize, 8, 4];
+    // 160 events of 16 drivers (3 / 8 / 5: uneven, so that swapped style names show), each
+    // driver's events of one style, interleaved so that drivers first appear in a mixed order;
+    // three gross errors (a stuck sensor reading 20x) for screening to remove.
+    let mut samples = common::synthetic_features([30, 80, 50], 5);
+    for i in [3usize, 100, 150] {
+        samples[i].features[4] *= 20.0;
+    }
+    let per_style = [3usize, 8, 5];
     let mut seen = [0usize; 3];
     for s in samples.iter_mut() {
         let style = s.truth.expect("synthetic truth");
@@ -415,6 +428,8 @@ fn driver_clustering_matches_numpy_and_scikit_fuzzy() {
         ..TrainOptions::paper()
     };
     let (model, report) = train(&samples, &options).expect("trains");
+    assert!(report.fcm_converged);
+    assert!(report.events_removed >= 3, "{}", report.events_removed);
     // The kept events and their projected points, as training computed them.
     let inputs: Vec<_> = samples
         .iter()
@@ -460,29 +475,31 @@ fn driver_clustering_matches_numpy_and_scikit_fuzzy() {
         .iter()
         .map(floats)
         .collect();
-    let mut perm = [0usize; 3];
-    for (s, c) in model.fcm.centers.iter().enumerate() {
-        let dist = |t: &Vec<f64>| c.iter().zip(t).map(|(a, b)| (a - b).powi(2)).sum::<f64>();
-        perm[s] = (0..3)
-            .min_by(|&a, &b| dist(&theirs_c[a]).total_cmp(&dist(&theirs_c[b])))
-            .expect("3 clusters");
-        for d in 0..3 {
-            assert!(
-                (c[d] - theirs_c[perm[s]][d]).abs() < 1e-6,
-                "centre {s} dim {d}: {} vs {}",
-                c[d],
-                theirs_c[perm[s]][d]
-            );
-        }
-    }
-    let mut sorted = perm;
-    sorted.sort_unstable();
-    assert_eq!(
-        sorted,
-        [0, 1, 2],
-        "cluster correspondence must be a permutation"
+    let ours_c: Vec<[f64; 3]> = model
+        .fcm
+        .centers
+        .iter()
+        .map(|c| [c[0], c[1], c[2]])
+        .collect();
+    let perm = match_centres(&ours_c, &theirs_c, 1e-6);
+    let their_iter = reference["iterations"].as_i64().expect("iterations");
+    assert!(
+        (report.fcm_iterations as i64 - their_iter).abs() <= 2,
+        "iterations {} vs {their_iter}",
+        report.fcm_iterations
     );
-    // Every kept event's memberships, from the model's centres.
+    // How many of the reference's membership rows have each style (argmax, our style order).
+    let styles_of = |key: &str| -> [usize; 3] {
+        let mut counts = [0usize; 3];
+        for row in reference[key].as_array().expect(key) {
+            let u = floats(row);
+            let best = (0..3).fold(0, |b, k| if u[k] > u[b] { k } else { b });
+            counts[(0..3).find(|&s| perm[s] == best).expect("mapped")] += 1;
+        }
+        counts
+    };
+    // Every kept event's memberships: the model labels new events from its centres, and the
+    // network was trained on the events' memberships, whose labels are the report's cluster sizes.
     let event_u = reference["event_u"].as_array().expect("event_u");
     assert_eq!(event_u.len(), kept.len());
     let mut worst = 0.0f64;
@@ -494,22 +511,25 @@ fn driver_clustering_matches_numpy_and_scikit_fuzzy() {
         }
     }
     println!(
-        "max event membership difference {worst:e}; iterations ours {} skfuzzy {}",
-        report.fcm_iterations, reference["iterations"]
+        "max event membership difference {worst:e}; iterations ours {} skfuzzy {their_iter}",
+        report.fcm_iterations
     );
     assert!(worst < 1e-6, "max membership difference {worst}");
-    // Drivers per cluster, from their own memberships.
-    let mut counts = [0usize; 3];
-    for row in reference["driver_u"].as_array().expect("driver_u") {
-        let u = floats(row);
-        let best = (0..3).fold(0, |b, k| if u[k] > u[b] { k } else { b });
-        counts[(0..3).find(|&s| perm[s] == best).expect("mapped")] += 1;
-    }
-    let ours = report.driver_cluster_sizes.expect("drivers clustered");
+    let c = report.cluster_sizes;
+    let events = styles_of("event_u");
     assert_eq!(
-        [ours.aggressive, ours.normal, ours.conservative],
-        counts,
+        [c.aggressive, c.normal, c.conservative],
+        events,
+        "events per cluster"
+    );
+    // Drivers per cluster, from their own memberships.
+    let d = report.driver_cluster_sizes.expect("drivers clustered");
+    let drivers_per = styles_of("driver_u");
+    assert_eq!(
+        [d.aggressive, d.normal, d.conservative],
+        drivers_per,
         "drivers per cluster"
     );
-    assert_eq!(counts.iter().sum::<usize>(), first_seen.len());
+    assert_eq!(drivers_per.iter().sum::<usize>(), first_seen.len());
+    println!("drivers per cluster {drivers_per:?}, events {events:?}");
 }

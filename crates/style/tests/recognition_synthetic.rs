@@ -142,7 +142,8 @@ fn check_noise(score: &PopulationScore, noisy: &PopulationScore) {
 fn one_shot_recognizes_new_drivers_like_their_fcm_labels() {
     let (score, noisy) = one_shot_scores(&trained().1);
     check_clean(&score);
-    // Curve-normalized features (the default) on this stand-in: vs truth 1.00, vs FCM 1.00.
+    // Curve-normalized features, FCM over the drivers, on this stand-in: vs truth 1.00, vs FCM
+    // 1.00.
     assert!(
         score.accuracy_vs_truth >= 0.95,
         "{}",

@@ -1,8 +1,9 @@
 //! Recognition scored against the drivers' latent style over several seeds (issue 11, "What it
 //! must show"): for each seed S, train on 28 drivers of `steerfeel population --seed S` and score
 //! 20 new drivers of seed S + 500, on the default (realistic) plant with the baseline EPS, with
-//! the default driver features, with all ten Table 1 features curve-normalized and with the
-//! paper's, on what the ECU measured
+//! the defaults (driver features, FCM over the drivers), with all ten Table 1 features
+//! curve-normalized and with the paper's pipeline (its features, FCM over the events), on what
+//! the ECU measured
 //! (`trace::recognizer_inputs`). The seeds were chosen before measuring and are not the ones the
 //! features were explored on (11-13).
 //!
@@ -231,8 +232,8 @@ fn one_shot_meets_the_issues_bars_against_truth() {
 
 // Bar missed (issue 11), measured on seeds 21-25 on the ECU's signals with the torque-aware
 // driver, the driver features and FCM over the drivers (the defaults since 2026-12-22):
-// continuous mean 0.89 (0.85 / 0.95 / 1.00 / 0.85 / 0.80; bar 0.95). FCM itself puts 4-18 % of
-// the training drivers in another style's cluster, and the whole course's evidence cannot do
+// continuous mean 0.89 (0.85 / 0.95 / 1.00 / 0.85 / 0.80; bar 0.95). FCM itself puts 0-14 % of
+// the training drivers (by their plurality event label) in another style's cluster, and the whole course's evidence cannot do
 // better than the clusters. Not loosened (crates/style/README.md).
 #[test]
 #[ignore = "issue 11 bar missed: continuous vs truth mean 0.89 (bar 0.95); crates/style/README.md"]

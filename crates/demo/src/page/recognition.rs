@@ -24,7 +24,7 @@ pub fn recognition_section(r: &mut Report, s: &Summary, offline: &Offline, onlin
             o.fcm_iterations, d.aggressive, d.normal, d.conservative
         ),
         None => format!(
-            "FCM clustered the events and converged in {} iterations",
+            "FCM clustered the events and converged in {} iterations; by their memberships",
             o.fcm_iterations
         ),
     };
