@@ -28,6 +28,18 @@ pub struct ProjectedEvent {
     pub truth: Option<Style>,
 }
 
+/// One training driver as the report draws it: the mean of its kept events' projected points,
+/// the point FCM clustered (with the default `cluster = drivers`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProjectedDriver {
+    /// Mean projected point of the driver's kept events.
+    pub projected: [f64; N_COMPONENTS],
+    /// FCM label of that point (argmax membership to the trained clusters).
+    pub label: Style,
+    /// The driver's latent style.
+    pub truth: Option<Style>,
+}
+
 /// The trained model and what training measured.
 #[derive(Debug, Clone)]
 pub struct Offline {
@@ -37,6 +49,8 @@ pub struct Offline {
     pub report: TrainReport,
     /// The kept events, projected and labelled by the model's clusters.
     pub events: Vec<ProjectedEvent>,
+    /// The training drivers with a kept event, in the order they first appear.
+    pub drivers: Vec<ProjectedDriver>,
 }
 
 /// The options the demo trains with: the library defaults with the demo's seed.
@@ -59,7 +73,7 @@ pub fn train_offline(runs: &[DriverRun], seed: u64) -> Result<Offline, DemoError
         .map(|s| model.input_features(&s.features))
         .collect();
     let kept = screen_outliers(&all, options.outlier_iqr_k).kept;
-    let events = kept
+    let events: Vec<ProjectedEvent> = kept
         .iter()
         .map(|&i| {
             let (label, memberships) = model.fcm_label_of(&all[i]);
@@ -71,10 +85,40 @@ pub fn train_offline(runs: &[DriverRun], seed: u64) -> Result<Offline, DemoError
             }
         })
         .collect();
+    // Each driver's mean point: (id, sum, count, truth) in the order drivers first appear.
+    let mut sums: Vec<(&str, [f64; N_COMPONENTS], usize, Option<Style>)> = Vec::new();
+    for (&i, e) in kept.iter().zip(&events) {
+        let id = samples[i].driver.as_deref().unwrap_or("");
+        let j = match sums.iter().position(|s| s.0 == id) {
+            Some(j) => j,
+            None => {
+                sums.push((id, [0.0; N_COMPONENTS], 0, e.truth));
+                sums.len() - 1
+            }
+        };
+        sums[j]
+            .1
+            .iter_mut()
+            .zip(&e.projected)
+            .for_each(|(a, b)| *a += b);
+        sums[j].2 += 1;
+    }
+    let drivers = sums
+        .iter()
+        .map(|(_, sum, n, truth)| {
+            let projected = sum.map(|v| v / *n as f64);
+            ProjectedDriver {
+                projected,
+                label: model.fcm_label_of_point(&projected).0,
+                truth: *truth,
+            }
+        })
+        .collect();
     Ok(Offline {
         model,
         report,
         events,
+        drivers,
     })
 }
 

@@ -517,9 +517,14 @@ impl Model {
 
     /// The FCM label and memberships of a pipeline input ([`Self::input_features`]).
     pub fn fcm_label_of(&self, input: &[f64; N_FEATURES]) -> (Style, [f64; N_STYLES]) {
-        let y = self.project(input);
+        self.fcm_label_of_point(&self.project(input))
+    }
+
+    /// The FCM label and memberships of a point in the projected space (an event's, or a
+    /// driver's mean point).
+    pub fn fcm_label_of_point(&self, y: &[f64; N_COMPONENTS]) -> (Style, [f64; N_STYLES]) {
         let centers: [[f64; N_COMPONENTS]; N_STYLES] = to_mat(&self.fcm.centers);
-        let u = memberships_of(&y, &centers, self.fcm.fuzzifier_m);
+        let u = memberships_of(y, &centers, self.fcm.fuzzifier_m);
         (crate::argmax_style(&u), u)
     }
 }

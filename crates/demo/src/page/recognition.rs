@@ -72,6 +72,52 @@ pub fn recognition_section(r: &mut Report, s: &Summary, offline: &Offline, onlin
             ));
         }
     }
+    // The drivers' mean points, which FCM clustered: by cluster, and by latent style.
+    let driver_points: Vec<[f64; 3]> = offline.drivers.iter().map(|d| d.projected).collect();
+    let by_cluster: Vec<usize> = offline.drivers.iter().map(|d| d.label.index()).collect();
+    let by_truth: Option<Vec<usize>> = offline
+        .drivers
+        .iter()
+        .map(|d| d.truth.map(Style::index))
+        .collect();
+    for (id, title, classes, what) in [
+        (
+            "pca-drivers-fcm",
+            "Training drivers' mean points by FCM cluster",
+            Some(by_cluster),
+            "coloured by the FCM cluster of the point",
+        ),
+        (
+            "pca-drivers-truth",
+            "Training drivers' mean points by latent style",
+            by_truth,
+            "coloured by the driver's latent style (never used in training), to compare with the \
+             clusters",
+        ),
+    ] {
+        // Only when FCM clustered these points (the default).
+        let Some(classes) = classes.filter(|_| o.driver_cluster_sizes.is_some()) else {
+            continue;
+        };
+        if let Ok(chart) = ScatterChart::project_3d(
+            title,
+            &driver_points,
+            &classes,
+            &STYLE_LABELS,
+            [0, 1],
+            Axis::unitless("PC1"),
+            Axis::unitless("PC2"),
+        ) {
+            sec.figure(Figure::new(
+                id,
+                format!(
+                    "Each training driver's mean projected point over its kept events, the \
+                     samples FCM clustered, {what}."
+                ),
+                chart.with_colors(&colors),
+            ));
+        }
+    }
     for style in Style::ALL {
         let mut chart = HistogramChart::new(
             format!("Membership in the {} cluster", style.name()),
