@@ -10,7 +10,7 @@ use std::path::Path;
 use steerfeel_core::recognizer::{classify, RecognizerMode};
 use steerfeel_core::Style;
 use steerfeel_style::model::ProjectionSource;
-use steerfeel_style::{bpnn, train, Model, StyleError, TrainOptions};
+use steerfeel_style::{bpnn, train, ClusterUnit, Model, StyleError, TrainOptions};
 
 /// The paper's features: these synthetic events are three clusters of feature vectors with no
 /// vehicle behind them (their mean lateral acceleration and yaw rate do not describe a curve), so
@@ -80,6 +80,38 @@ fn training_is_deterministic_for_a_seed_and_changes_with_it() {
         .expect("trains")
         .0;
     assert_ne!(a, c.to_json_string());
+}
+
+#[test]
+fn clustering_drivers_depends_on_the_order_drivers_appear_in_not_their_names() {
+    // 300 events of 30 drivers, 10 consecutive events each (the data come in style order).
+    let named = |name: &dyn Fn(usize) -> String| {
+        let mut d = data();
+        for (i, s) in d.iter_mut().enumerate() {
+            s.driver = Some(name(i / 10));
+        }
+        d
+    };
+    let options = TrainOptions {
+        cluster: ClusterUnit::Drivers,
+        ..paper()
+    };
+    let model = |samples: &[steerfeel_style::TrainingSample]| {
+        let (m, r) = train(samples, &options).expect("trains");
+        assert!(r.driver_cluster_sizes.is_some());
+        m.to_json_string()
+    };
+    let a = model(&named(&|k| format!("driver_{k:03}")));
+    // Other names in another lexical order: the same model, byte for byte (no map's iteration
+    // order reaches the result).
+    let b = model(&named(&|k| format!("{}", 1_000_000 - 7 * k)));
+    assert_eq!(a, b);
+    // Clustering the events gives another model (the option is used).
+    let c = train(&named(&|k| k.to_string()), &paper())
+        .expect("trains")
+        .0
+        .to_json_string();
+    assert_ne!(a, c);
 }
 
 #[test]
