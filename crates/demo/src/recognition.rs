@@ -6,6 +6,7 @@ use steerfeel_core::recognizer::{N_COMPONENTS, N_STYLES};
 use steerfeel_core::Style;
 use steerfeel_sim::population::DriverRun;
 use steerfeel_style::screening::screen_outliers;
+use steerfeel_style::train::driver_mean_points;
 use steerfeel_style::{
     score_drivers, train, DriverLog, Model, PopulationScore, RecognizerMode, TrainOptions,
     TrainReport,
@@ -85,33 +86,15 @@ pub fn train_offline(runs: &[DriverRun], seed: u64) -> Result<Offline, DemoError
             }
         })
         .collect();
-    // Each driver's mean point: (id, sum, count, truth) in the order drivers first appear.
-    let mut sums: Vec<(&str, [f64; N_COMPONENTS], usize, Option<Style>)> = Vec::new();
-    for (&i, e) in kept.iter().zip(&events) {
-        let id = samples[i].driver.as_deref().unwrap_or("");
-        let j = match sums.iter().position(|s| s.0 == id) {
-            Some(j) => j,
-            None => {
-                sums.push((id, [0.0; N_COMPONENTS], 0, e.truth));
-                sums.len() - 1
-            }
-        };
-        sums[j]
-            .1
-            .iter_mut()
-            .zip(&e.projected)
-            .for_each(|(a, b)| *a += b);
-        sums[j].2 += 1;
-    }
-    let drivers = sums
-        .iter()
-        .map(|(_, sum, n, truth)| {
-            let projected = sum.map(|v| v / *n as f64);
-            ProjectedDriver {
-                projected,
-                label: model.fcm_label_of_point(&projected).0,
-                truth: *truth,
-            }
+    // Each driver's mean point, as training clustered them.
+    let kept_samples: Vec<_> = kept.iter().map(|&i| &samples[i]).collect();
+    let projected: Vec<_> = events.iter().map(|e| e.projected).collect();
+    let drivers = driver_mean_points(&kept_samples, &projected)?
+        .into_iter()
+        .map(|(first, point)| ProjectedDriver {
+            projected: point,
+            label: model.fcm_label_of_point(&point).0,
+            truth: first.truth,
         })
         .collect();
     Ok(Offline {

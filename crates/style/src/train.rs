@@ -325,7 +325,10 @@ pub fn train(
             (fc, u)
         }
         ClusterUnit::Drivers => {
-            let points = driver_mean_points(&kept, &projected)?;
+            let points: Vec<[f64; N_COMPONENTS]> = driver_mean_points(&kept, &projected)?
+                .into_iter()
+                .map(|(_, point)| point)
+                .collect();
             let fc = run_fcm(&points)?;
             let u = projected
                 .iter()
@@ -480,15 +483,17 @@ pub fn train(
     Ok((model, report))
 }
 
-/// Each driver's mean projected point over their kept events, in the order drivers first
-/// appear. Every event must name its driver, and there must be enough drivers to cluster.
-fn driver_mean_points(
-    kept: &[&TrainingSample],
+/// Each driver's mean projected point over their kept events (`projected[i]` is `kept[i]`'s),
+/// with the driver's first kept event (its id and truth), in the order drivers first appear:
+/// the samples FCM clusters with [`ClusterUnit::Drivers`]. Every event must name its driver,
+/// and there must be at least two drivers per cluster.
+pub fn driver_mean_points<'a>(
+    kept: &[&'a TrainingSample],
     projected: &[[f64; N_COMPONENTS]],
-) -> Result<Vec<[f64; N_COMPONENTS]>, StyleError> {
+) -> Result<Vec<(&'a TrainingSample, [f64; N_COMPONENTS])>, StyleError> {
     let mut index: std::collections::HashMap<&str, usize> = Default::default();
-    let mut sums: Vec<([f64; N_COMPONENTS], usize)> = Vec::new();
-    for (s, y) in kept.iter().zip(projected) {
+    let mut sums: Vec<(&'a TrainingSample, [f64; N_COMPONENTS], usize)> = Vec::new();
+    for (&s, y) in kept.iter().zip(projected) {
         let Some(id) = s.driver.as_deref() else {
             return Err(options_err(
                 "cluster",
@@ -497,11 +502,11 @@ fn driver_mean_points(
             ));
         };
         let j = *index.entry(id).or_insert_with(|| {
-            sums.push(([0.0; N_COMPONENTS], 0));
+            sums.push((s, [0.0; N_COMPONENTS], 0));
             sums.len() - 1
         });
-        sums[j].0.iter_mut().zip(y).for_each(|(a, b)| *a += b);
-        sums[j].1 += 1;
+        sums[j].1.iter_mut().zip(y).for_each(|(a, b)| *a += b);
+        sums[j].2 += 1;
     }
     // Two per cluster at least.
     let needed = 2 * N_STYLES;
@@ -513,8 +518,8 @@ fn driver_mean_points(
         });
     }
     Ok(sums
-        .iter()
-        .map(|(sum, n)| sum.map(|v| v / *n as f64))
+        .into_iter()
+        .map(|(first, sum, n)| (first, sum.map(|v| v / n as f64)))
         .collect())
 }
 
