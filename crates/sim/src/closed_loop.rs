@@ -4,7 +4,7 @@
 use crate::controller::{EcuSensors, EpsController, FeelSignals};
 use crate::driver::{Driver, DriverObservation};
 use crate::metrics::felt_torque::{FeltTorqueMeter, FeltTorqueMetrics};
-use crate::metrics::target_feel::{AchievedMotion, TargetFeel};
+use crate::metrics::target_feel::{AchievedMotion, FeelErrorParts, TargetFeel};
 use crate::plant::{Plant, PlantInput};
 pub use crate::scenario::SpeedControl;
 use crate::sensors::SensorModel;
@@ -136,7 +136,7 @@ impl<'a> ClosedLoop<'a> {
             let row = self.step(options.speed_control);
             meter.record(row.time_s, row.torsion_bar_torque_nm, row.assist_torque_nm);
             if let (Some(t), Some((_, style))) = (target.as_mut(), self.controller.target_feel()) {
-                let prescribed = t.prescribed_nm(
+                let prescription = t.prescription(
                     style,
                     &AchievedMotion {
                         steering_wheel_angle_rad: row.steering_wheel_angle_rad,
@@ -145,7 +145,24 @@ impl<'a> ClosedLoop<'a> {
                         lateral_accel_mps2: row.lateral_accel_mps2,
                     },
                 );
-                meter.record_feel(row.time_s, row.torsion_bar_torque_nm, prescribed);
+                // The error's parts, at the controller's intended torque and target intensity of
+                // this step (the same step whose output the plant just took).
+                let parts = prescription.and_then(|p| {
+                    let target_map_nm =
+                        t.map_torque_nm(style, row.speed_mps, row.target_intensity_mps2)?;
+                    FeelErrorParts::of(
+                        row.torsion_bar_torque_nm,
+                        row.intended_torque_nm,
+                        target_map_nm,
+                        &p,
+                    )
+                });
+                meter.record_feel(
+                    row.time_s,
+                    row.torsion_bar_torque_nm,
+                    prescription.map(|p| p.total_nm()),
+                    parts,
+                );
             }
             if i == 0 {
                 first_computed(&mut trace[0], &row);

@@ -154,3 +154,80 @@ fn feel_torque_error_is_within_half_a_newton_metre_on_dry() {
     }
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+/// The dry lane change with the torque-aware normal driver.
+fn lane_change(controller: &mut dyn EpsController) -> RunResult {
+    let p = plant();
+    let driver = StyleParams::typical(Style::Normal);
+    let spec = RunSpec {
+        scenario: standard_scenario(
+            ScenarioKind::Dlc,
+            &driver_context(&p.vehicle),
+            &driver,
+            None,
+        )
+        .unwrap_or_else(|e| panic!("scenario: {e}")),
+        plant: p,
+        style: driver,
+        seed: 1,
+        sensors: SensorConfig::default(),
+        log_rate_hz: 10.0,
+    };
+    run_scenario(&spec, controller).unwrap_or_else(|e| panic!("run: {e}"))
+}
+
+/// `feel_error_split` says where the felt-torque error comes from (docs/metrics.md). Its parts
+/// sum to the error step by step, so the error's RMS is at most the sum of theirs (and it is
+/// checked). Halving the virtual wheel's transient damping, a change between the map and the
+/// target intensity only, must show in the rendering part: it moves that part, and moves it
+/// more than either other part. The baseline, without a target feel, has no split.
+#[test]
+fn the_feel_error_split_puts_a_change_of_the_virtual_wheel_in_the_rendering_part() {
+    let nominal = Calibration::for_vehicle(
+        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
+    );
+    let mut lighter = nominal;
+    lighter.feel.virtual_transient_damping_nm_s_per_rad *= 0.5;
+    let mut splits = Vec::new();
+    for cal in [&nominal, &lighter] {
+        let mut c =
+            PersonalizedController::new(cal, Style::Normal).unwrap_or_else(|e| panic!("{e}"));
+        let f = lane_change(&mut c)
+            .metrics
+            .felt_torque
+            .expect("a run carries its felt-torque metrics");
+        let e = f
+            .feel_torque_error_rms_nm
+            .expect("a personalized run has a feel error");
+        let s = f
+            .feel_error_split
+            .expect("a personalized run has its feel error's split");
+        println!(
+            "transient damping {} Nm s/rad: error {e:.3} Nm = intended {:.3} + rendering {:.3} + tracking {:.3} (RMS)",
+            cal.feel.virtual_transient_damping_nm_s_per_rad,
+            s.intended_rms_nm,
+            s.rendering_rms_nm,
+            s.tracking_rms_nm
+        );
+        let sum = s.intended_rms_nm + s.rendering_rms_nm + s.tracking_rms_nm;
+        assert!(e <= sum * (1.0 + 1e-12), "error {e} above its parts' {sum}");
+        splits.push(s);
+    }
+    let (a, b) = (splits[0], splits[1]);
+    let moved = |x: f64, y: f64| (y - x).abs();
+    let rendering = moved(a.rendering_rms_nm, b.rendering_rms_nm);
+    assert!(
+        b.rendering_rms_nm < a.rendering_rms_nm,
+        "less damping rendered, less rendering error: {a:?} -> {b:?}"
+    );
+    assert!(
+        rendering > moved(a.tracking_rms_nm, b.tracking_rms_nm)
+            && rendering > moved(a.intended_rms_nm, b.intended_rms_nm),
+        "the rendering part moves most: {a:?} -> {b:?}"
+    );
+    let base = lane_change(&mut BaselineController::default());
+    assert_eq!(
+        base.metrics.felt_torque.and_then(|f| f.feel_error_split),
+        None
+    );
+}

@@ -418,4 +418,67 @@ mod felt_torque {
             m.torque_ripple_rms_nm
         );
     }
+
+    /// The split's parts sum to the step's error exactly, and a part that is not finite gives no
+    /// parts (never a NaN in the metrics).
+    #[test]
+    fn feel_error_parts_sum_to_the_error() {
+        use steerfeel_sim::metrics::target_feel::{FeelErrorParts, Prescription};
+        let p = Prescription {
+            map_nm: 2.5,
+            hysteresis_nm: 0.4,
+        };
+        let parts = FeelErrorParts::of(4.0, 3.1, 2.8, &p).expect("finite");
+        assert!(
+            (parts.sum_nm() - (4.0 - p.total_nm())).abs() < 1e-15,
+            "{parts:?}"
+        );
+        assert!((parts.intended_nm - 0.5).abs() < 1e-12, "{parts:?}");
+        assert!((parts.rendering_nm - 0.3).abs() < 1e-12, "{parts:?}");
+        assert!((parts.tracking_nm - 0.3).abs() < 1e-12, "{parts:?}");
+        assert_eq!(FeelErrorParts::of(4.0, f64::NAN, 2.8, &p), None);
+    }
+
+    /// Each part's RMS over the error's steps; no split when some counted step had none (it
+    /// would not explain the error), and none for a meter that never saw a target feel.
+    #[test]
+    fn feel_error_split_covers_the_same_steps_as_the_error() {
+        use steerfeel_sim::metrics::target_feel::{FeelErrorParts, Prescription};
+        let p = Prescription {
+            map_nm: 1.0,
+            hysteresis_nm: 0.0,
+        };
+        let run = |gap: bool| {
+            let mut m = FeltTorqueMeter::new(DT_S);
+            // 1 500 counted steps (from 0.5 s), as many of each sign.
+            for i in 0..2000 {
+                let t = i as f64 * DT_S;
+                // Alternating signs: rendering +-0.3, tracking 0.1, intended 0.
+                let s = if i % 2 == 0 { 1.0 } else { -1.0 };
+                let target_map = 1.1;
+                let intended = target_map + 0.3 * s;
+                let tb = intended;
+                let parts = if gap && i == 1500 {
+                    None
+                } else {
+                    FeelErrorParts::of(tb, intended, target_map, &p)
+                };
+                m.record(t, tb, 0.0);
+                m.record_feel(t, tb, Some(p.total_nm()), parts);
+            }
+            m.metrics()
+        };
+        let m = run(false);
+        let split = m.feel_error_split.expect("every step had its parts");
+        assert!(split.intended_rms_nm.abs() < 1e-12, "{split:?}");
+        assert!((split.rendering_rms_nm - 0.3).abs() < 1e-12, "{split:?}");
+        assert!((split.tracking_rms_nm - 0.1).abs() < 1e-12, "{split:?}");
+        let e = m.feel_torque_error_rms_nm.expect("a target feel was seen");
+        // Error 0.1 +- 0.3 alternating: RMS sqrt(0.1^2 + 0.3^2).
+        assert!((e - (0.1f64.powi(2) + 0.09).sqrt()).abs() < 1e-12, "{e}");
+        assert_eq!(run(true).feel_error_split, None);
+        let mut none = FeltTorqueMeter::new(DT_S);
+        none.record(0.0, 1.0, 0.0);
+        assert_eq!(none.metrics().feel_error_split, None);
+    }
 }

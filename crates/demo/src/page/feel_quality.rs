@@ -44,7 +44,7 @@ pub fn feel_quality_section(r: &mut Report, runs: &[FeelRun]) {
         .map(|r| (r.key.style, r.key.kind, r.key.road))
         .collect();
     keys.dedup();
-    for (style, kind, road) in keys {
+    for &(style, kind, road) in &keys {
         for controller in [Controller::Baseline, Controller::Pid, Controller::Mpc] {
             let Some(run) = find(runs, style, kind, road, controller) else {
                 continue;
@@ -68,4 +68,47 @@ pub fn feel_quality_section(r: &mut Report, runs: &[FeelRun]) {
         }
     }
     sec.table(t);
+
+    sec.paragraph(
+        "Where the feel error comes from. Step by step it is the sum of three parts, cut at the \
+         controller's own intended torque and target intensity (docs/metrics.md, \
+         feel_error_split): what the controller misreads of the driver's intent (sensor noise \
+         and delay, the wheel's own inertia and damping), what the rendering between the map and \
+         the target intensity adds (the virtual wheel's inertia and damping, which lag the \
+         target behind the torque), and the vehicle and position loops' tracking error, seen as \
+         torque. Each column is that part's RMS; they do not add, each says how large its source \
+         is.",
+    );
+    let mut split = Table::new([
+        "style",
+        "test",
+        "road",
+        "controller",
+        "feel error, Nm",
+        "intended, Nm",
+        "rendering, Nm",
+        "tracking, Nm",
+    ])
+    .with_caption("The feel error's parts (RMS) per style, test and road.");
+    for (style, kind, road) in &keys {
+        for controller in [Controller::Pid, Controller::Mpc] {
+            let Some(felt) = find(runs, *style, *kind, *road, controller)
+                .and_then(|run| run.metrics.felt_torque)
+            else {
+                continue;
+            };
+            let parts = felt.feel_error_split;
+            split.push_row(vec![
+                Cell::text(style.name()),
+                Cell::text(test_title(*kind)),
+                Cell::text(road.name()),
+                Cell::text(controller.name()),
+                opt_cell(felt.feel_torque_error_rms_nm, 3),
+                opt_cell(parts.map(|p| p.intended_rms_nm), 3),
+                opt_cell(parts.map(|p| p.rendering_rms_nm), 3),
+                opt_cell(parts.map(|p| p.tracking_rms_nm), 3),
+            ]);
+        }
+    }
+    sec.table(split);
 }

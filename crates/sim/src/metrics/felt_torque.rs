@@ -5,6 +5,8 @@
 
 use serde::Serialize;
 
+use crate::metrics::target_feel::FeelErrorParts;
+
 /// Corner frequency of the ripple high-pass, Hz (the definition: what is above the
 /// driver's own steering bandwidth is buzz, not feel).
 pub const RIPPLE_CORNER_HZ: f64 = 10.0;
@@ -29,6 +31,23 @@ pub struct FeltTorqueMetrics {
     /// prescribes one, Nm; `None` (left out of the JSON) for a controller without a target feel.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub feel_torque_error_rms_nm: Option<f64>,
+    /// Where that error comes from ([`FeelErrorParts`]), each part's RMS over the same steps;
+    /// `None` (left out of the JSON) for a controller without a target feel or without the
+    /// intermediate signals.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feel_error_split: Option<FeelErrorSplit>,
+}
+
+/// RMS of each part of the felt-torque error ([`FeelErrorParts`]), Nm. The parts sum to the error
+/// step by step, so their RMS values do not add: each says how large that source is.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FeelErrorSplit {
+    /// What the controller misreads of the driver's intent, Nm.
+    pub intended_rms_nm: f64,
+    /// What the rendering between the map and the target intensity adds (the virtual wheel), Nm.
+    pub rendering_rms_nm: f64,
+    /// The vehicle and position loops' tracking error, as torque, Nm.
+    pub tracking_rms_nm: f64,
 }
 
 /// Second-order Butterworth high-pass by the bilinear transform, pre-warped so its -3 dB point
@@ -94,6 +113,9 @@ pub struct FeltTorqueMeter {
     feel_error_sum_sq_nm2: f64,
     feel_error_count: u64,
     has_target_feel: bool,
+    /// Sums of squares of the error's parts (intended, rendering, tracking), Nm^2.
+    split_sum_sq_nm2: [f64; 3],
+    split_count: u64,
 }
 
 impl FeltTorqueMeter {
@@ -110,24 +132,39 @@ impl FeltTorqueMeter {
             feel_error_sum_sq_nm2: 0.0,
             feel_error_count: 0,
             has_target_feel: false,
+            split_sum_sq_nm2: [0.0; 3],
+            split_count: 0,
         }
     }
 
     /// One sample of the felt torque against the target feel's prescription (`None` where the map
-    /// prescribes none); from the first call on, the metrics carry the feel error.
+    /// prescribes none), with the error's parts where they exist (`None` where the controller's
+    /// intermediate signals are missing or the map has no torque for its target); from the first
+    /// call on, the metrics carry the feel error. A step counts only with both or neither: the
+    /// error and its split cover the same steps.
     pub fn record_feel(
         &mut self,
         time_s: f64,
         torsion_bar_torque_nm: f64,
         prescribed_nm: Option<f64>,
+        parts: Option<FeelErrorParts>,
     ) {
         self.has_target_feel = true;
-        if let Some(p) = prescribed_nm {
-            let e = torsion_bar_torque_nm - p;
-            if time_s >= RIPPLE_SETTLE_S && e.is_finite() {
-                self.feel_error_sum_sq_nm2 += e * e;
-                self.feel_error_count += 1;
-            }
+        let Some(p) = prescribed_nm else {
+            return;
+        };
+        let e = torsion_bar_torque_nm - p;
+        if time_s < RIPPLE_SETTLE_S || !e.is_finite() {
+            return;
+        }
+        self.feel_error_sum_sq_nm2 += e * e;
+        self.feel_error_count += 1;
+        if let Some(parts) = parts {
+            let [i, r, t] = &mut self.split_sum_sq_nm2;
+            *i += parts.intended_nm * parts.intended_nm;
+            *r += parts.rendering_nm * parts.rendering_nm;
+            *t += parts.tracking_nm * parts.tracking_nm;
+            self.split_count += 1;
         }
     }
 
@@ -166,6 +203,18 @@ impl FeltTorqueMeter {
             peak_driver_torque_nm: self.peak_nm,
             feel_torque_error_rms_nm: (self.has_target_feel && self.feel_error_count > 0)
                 .then(|| (self.feel_error_sum_sq_nm2 / self.feel_error_count as f64).sqrt()),
+            // Only when every counted step had its parts: a split over fewer steps than the
+            // error would not explain it.
+            feel_error_split: (self.split_count > 0 && self.split_count == self.feel_error_count)
+                .then(|| {
+                    let rms = |sum: f64| (sum / self.split_count as f64).sqrt();
+                    let [i, r, t] = self.split_sum_sq_nm2;
+                    FeelErrorSplit {
+                        intended_rms_nm: rms(i),
+                        rendering_rms_nm: rms(r),
+                        tracking_rms_nm: rms(t),
+                    }
+                }),
         }
     }
 }

@@ -22,7 +22,7 @@ pub mod tracking;
 pub use brake_in_turn::BrakeInTurnMetrics;
 pub use course::CourseMetrics;
 pub use double_lane_change::DoubleLaneChangeMetrics;
-pub use felt_torque::FeltTorqueMetrics;
+pub use felt_torque::{FeelErrorSplit, FeltTorqueMetrics};
 pub use on_center::OnCenterMetrics;
 pub use return_to_center::ReturnMetrics;
 pub use sine_steer::SineSteerMetrics;

@@ -49,6 +49,11 @@ impl TargetFeel {
     /// achieved intensity is at or beyond the map's saturation (no torque gives it in steady
     /// state). The hysteresis state advances either way.
     pub fn prescribed_nm(&mut self, style: Style, motion: &AchievedMotion) -> Option<f64> {
+        self.prescription(style, motion).map(|p| p.total_nm())
+    }
+
+    /// One step, as [`Self::prescribed_nm`], with the prescription's two terms apart.
+    pub fn prescription(&mut self, style: Style, motion: &AchievedMotion) -> Option<Prescription> {
         let c = &self.calibration;
         let hyst = hysteresis::update(
             &c.hysteresis,
@@ -66,12 +71,83 @@ impl TargetFeel {
             motion.speed_mps,
             motion.lateral_accel_mps2,
         );
+        let hysteresis_nm = hyst.total_nm();
+        self.map_torque_nm(style, motion.speed_mps, intensity)
+            .map(|map_nm| Prescription {
+                map_nm,
+                hysteresis_nm,
+            })
+    }
+
+    /// The torque `style`'s map gives `intensity_mps2` at `speed_mps` (its inverse), Nm, or `None`
+    /// at or beyond its saturation.
+    pub fn map_torque_nm(&self, style: Style, speed_mps: f64, intensity_mps2: f64) -> Option<f64> {
+        let c = &self.calibration;
         let point = feel_point(
             &c.feel.speed_breakpoints_mps,
             map_of(&c.feel, style),
-            motion.speed_mps,
+            speed_mps,
         );
-        torque_for_intensity(&point, intensity).map(|t| t + hyst.total_nm())
+        torque_for_intensity(&point, intensity_mps2)
+    }
+}
+
+/// The torque a target feel prescribes for one step, in its two terms.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Prescription {
+    /// The style's map inverted at the achieved intensity, Nm.
+    pub map_nm: f64,
+    /// The designed hysteresis (friction, damping, inertia) at the achieved wheel motion, Nm.
+    pub hysteresis_nm: f64,
+}
+
+impl Prescription {
+    /// The whole prescription, Nm.
+    pub fn total_nm(&self) -> f64 {
+        self.map_nm + self.hysteresis_nm
+    }
+}
+
+/// Where a step's felt-torque error comes from: `torsion-bar torque - prescription`, cut at the
+/// controller's own two intermediate signals into three terms that sum to it exactly
+/// (docs/metrics.md, `feel_error_split`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FeelErrorParts {
+    /// Torsion-bar torque minus the controller's intended torque and the prescription's
+    /// hysteresis: what the controller misreads of the driver's intent (sensor noise and delay,
+    /// the wheel's own inertia and damping, its hysteresis run on measured signals), Nm.
+    pub intended_nm: f64,
+    /// Intended torque minus the map's torque for the controller's target intensity: what the
+    /// rendering between map and target adds (the virtual wheel's inertia and damping), Nm.
+    pub rendering_nm: f64,
+    /// The map's torque for the target intensity minus that for the achieved one: the vehicle and
+    /// position loops' tracking error, seen as torque, Nm.
+    pub tracking_nm: f64,
+}
+
+impl FeelErrorParts {
+    /// The parts of one step, given the torsion-bar torque, the controller's intended torque, the
+    /// map's torque for its target intensity and the prescription; `None` if any is not finite.
+    pub fn of(
+        torsion_bar_torque_nm: f64,
+        intended_nm: f64,
+        target_map_nm: f64,
+        prescription: &Prescription,
+    ) -> Option<Self> {
+        let parts = Self {
+            intended_nm: torsion_bar_torque_nm - intended_nm - prescription.hysteresis_nm,
+            rendering_nm: intended_nm - target_map_nm,
+            tracking_nm: target_map_nm - prescription.map_nm,
+        };
+        (parts.intended_nm.is_finite()
+            && parts.rendering_nm.is_finite()
+            && parts.tracking_nm.is_finite())
+        .then_some(parts)
+    }
+
+    /// The sum of the parts: the step's felt-torque error, Nm.
+    pub fn sum_nm(&self) -> f64 {
+        self.intended_nm + self.rendering_nm + self.tracking_nm
     }
 }
 
