@@ -16,6 +16,9 @@ pub struct ControllerConfig {
     pub(crate) vehicle_coefficients: crate::vehicle_loop::VehicleLoopCoefficients,
     pub(crate) blend_rate_per_step: f64,
     pub(crate) transient_damping_coefficient: f64,
+    pub(crate) twist_rate_coefficient: f64,
+    /// Whether any speed has a share of damping across the torsion bar.
+    pub(crate) twist_damping_on: bool,
     pub(crate) recovery_steps: u32,
     /// Factor by which the grip-limit handover's bumpless-transfer offset decays per step.
     pub(crate) transfer_decay_per_step: f64,
@@ -54,6 +57,9 @@ impl ControllerConfig {
                 1.0 / c.feel.virtual_transient_corner_radps,
                 dt_s,
             ),
+            twist_rate_coefficient: lowpass_coefficient(c.feel.virtual_twist_rate_filter_s, dt_s),
+            twist_damping_on: c.feel.virtual_twist_damping_nm_s_per_rad > 0.0
+                && c.feel.virtual_twist_share.iter().any(|s| *s > 0.0),
             transfer_decay_per_step: 1.0 - lowpass_coefficient(c.grip_limit.transfer_decay_s, dt_s),
             recovery_steps: if recovery < 1.0 {
                 1

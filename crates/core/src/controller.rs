@@ -72,6 +72,10 @@ struct CoreState {
     authority_nm: f64,
     grip_limit: crate::grip_limit::GripLimitState,
     transfer_offset_rad: f64,
+    /// The column angle of the last step, rad (the twist rate's difference).
+    last_column_angle_rad: f64,
+    /// The torsion bar's twist rate, low-passed, rad/s.
+    twist_rate_radps: f64,
 }
 
 impl ControllerState {
@@ -97,6 +101,8 @@ impl ControllerState {
                 authority_nm: config.calibration().limits.max_assist_nm,
                 grip_limit: crate::grip_limit::GripLimitState::default(),
                 transfer_offset_rad: 0.0,
+                last_column_angle_rad: 0.0,
+                twist_rate_radps: 0.0,
             },
             tracker: PidTracker::new(config.calibration().position_loop, config.dt_s()),
         }
@@ -137,6 +143,7 @@ impl CoreState {
         self.rtc = ReturnToCenterState {
             torque_filtered_nm: input.torsion_bar_torque_nm,
             desired_angle_rad: input.column_angle_rad,
+            last_reference_rad: input.column_angle_rad,
             ..ReturnToCenterState::default()
         };
         // The reference restarts from the signal the position loop feeds back, so a restart under
@@ -146,6 +153,8 @@ impl CoreState {
         self.grip_limit = crate::grip_limit::GripLimitState::default();
         self.transfer_offset_rad = 0.0;
         self.last_torque_nm = input.torsion_bar_torque_nm;
+        self.last_column_angle_rad = input.column_angle_rad;
+        self.twist_rate_radps = 0.0;
         tracker.reset(input.column_angle_rad);
         self.mode = Mode::Running;
     }
@@ -244,7 +253,19 @@ fn step_core<T: PositionTracker>(
     // the measurement the grip check reads.
     let blend = IntensityBlend::new(&cal.vehicle, &cal.intensity, theta, v);
     let intensity = blend.of(est.lateral_accel_mps2);
-    let target_intensity = virtual_wheel(config, state, map_target, v);
+    // The torsion bar's twist rate: the rim's rate minus the column's, low-passed (only where
+    // the calibration damps across the bar).
+    if config.twist_damping_on {
+        let column_rate = (input.column_angle_rad - state.last_column_angle_rad) / dt;
+        state.last_column_angle_rad = input.column_angle_rad;
+        state.twist_rate_radps += config.twist_rate_coefficient
+            * (input.steering_wheel_rate_radps - column_rate - state.twist_rate_radps);
+    }
+    let twist_rate = state.twist_rate_radps;
+    // A wheel let go (as return-to-center saw it last step) has no hand to damp against across
+    // the bar: there the transient damping acts alone.
+    let let_go = if state.rtc.let_go { 1.0 } else { 0.0 };
+    let target_intensity = virtual_wheel(config, state, map_target, twist_rate, let_go, v);
     // The grip-limit handover's weight as the last step left it (this step's is decided below,
     // from this step's grip factor). Fully handed over to the conventional assist, the
     // personalized law's states track the car, not what the map asked of a saturated tire
@@ -304,6 +325,7 @@ fn step_core<T: PositionTracker>(
         &mut state.rtc,
         hand,
         input.column_angle_rad,
+        input.steering_wheel_rate_radps,
         hyst.acceleration_radps2,
         v,
         state.reference_rad,
@@ -456,8 +478,19 @@ fn step_core<T: PositionTracker>(
 /// `virtual_transient_corner_radps`. Seen from the driver, the wheel is then a mass-spring with
 /// inertia J_v (on top of the simulated hysteresis); since the position loop tracks much faster than
 /// this, the driver's arm inertia, when smaller than J_v, cannot destabilize the torque-to-angle
-/// loop. Semi-implicit Euler, exact enough at frequencies far below 1/dt.
-fn virtual_wheel(config: &ControllerConfig, state: &mut CoreState, map_target: f64, v: f64) -> f64 {
+/// loop. Where `feel.virtual_twist_share` is above 0 (an option, off by default), that share of
+/// the transient damping acts instead across the torsion bar, on its twist rate
+/// `twist_rate_radps` (crates/core/README.md, "Damping across the torsion bar"), except on a
+/// wheel let go (`let_go` 1). Semi-implicit Euler, exact enough at frequencies far below 1/dt.
+#[inline]
+fn virtual_wheel(
+    config: &ControllerConfig,
+    state: &mut CoreState,
+    map_target: f64,
+    twist_rate_radps: f64,
+    let_go: f64,
+    v: f64,
+) -> f64 {
     let cal = config.calibration();
     let dt = config.dt_s();
     let gradient = state.blend.gradient(&cal.feel, v);
@@ -477,9 +510,31 @@ fn virtual_wheel(config: &ControllerConfig, state: &mut CoreState, map_target: f
     state.target_intensity_rate_lowpassed += config.transient_damping_coefficient
         * (state.target_intensity_rate - state.target_intensity_rate_lowpassed);
     let high_passed = state.target_intensity_rate - state.target_intensity_rate_lowpassed;
-    let accel = wn * wn * (map_target - state.target_intensity_mps2)
+    // The share of the extra damping that acts across the torsion bar at this speed (none where
+    // the calibration has none, without the lookups), and that damper, acting on the virtual
+    // inertia `J_v` like the transient damping (so its damping ratio does not depend on the map's
+    // compliance), in intensity units.
+    let across = if config.twist_damping_on {
+        (1.0 - let_go)
+            * crate::table::interp1(
+                &cal.feel.speed_breakpoints_mps,
+                &cal.feel.virtual_twist_share,
+                libm::fabs(v),
+            )
+    } else {
+        0.0
+    };
+    let twist = if across > 0.0 {
+        across * cal.feel.virtual_twist_damping_nm_s_per_rad / cal.feel.virtual_inertia_kg_m2
+            * twist_rate_radps
+            / crate::vehicle_loop::angle_per_intensity(&cal.vehicle_loop, v)
+    } else {
+        0.0
+    };
+    let accel = wn * wn * (map_target - state.target_intensity_mps2) + twist
         - 2.0 * zeta * wn * state.target_intensity_rate
-        - cal.feel.virtual_transient_damping_nm_s_per_rad / cal.feel.virtual_inertia_kg_m2
+        - (1.0 - across) * cal.feel.virtual_transient_damping_nm_s_per_rad
+            / cal.feel.virtual_inertia_kg_m2
             * high_passed;
     state.target_intensity_rate += accel * dt;
     state.target_intensity_mps2 += state.target_intensity_rate * dt;

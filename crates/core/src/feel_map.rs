@@ -71,6 +71,24 @@ pub struct FeelCalibration {
     pub virtual_transient_damping_nm_s_per_rad: f64,
     /// Corner of that high-pass, rad/s.
     pub virtual_transient_corner_radps: f64,
+    /// Damping across the torsion bar, Nm s/rad: the virtual wheel is driven by the intended
+    /// torque plus this times the bar's measured twist rate (steering-wheel rate minus column
+    /// rate). A damper in parallel with the torsion bar: it damps the mode the virtual inertia
+    /// forms with a stiff hold on the bar (there the bar twists and the rim stands still), while a
+    /// hand that steers the wheel and the column together twists the bar only as fast as its
+    /// torque changes, so the driver feels it as a small lead on the torque, not as damping.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub virtual_twist_damping_nm_s_per_rad: f64,
+    /// Time constant of the low-pass on that twist rate, s (0: none).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub virtual_twist_rate_filter_s: f64,
+    /// Over `speed_breakpoints_mps`, 0..1: the share of the virtual wheel's extra damping that
+    /// acts across the torsion bar (`virtual_twist_damping_nm_s_per_rad`); the rest is the
+    /// transient damping on the wheel's own rate (crates/core/README.md, "Damping across the
+    /// torsion bar"). 0 at 0-20 km/h, where the twist damping feeds the released wheel's mode on
+    /// the bar (9.5 Hz) through the position loop; 1 from 40 km/h.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub virtual_twist_share: [f64; SCHEDULE_POINTS],
 }
 
 impl FeelMapCalibration {
@@ -137,6 +155,12 @@ impl Default for FeelCalibration {
             virtual_min_frequency_radps: [0.0, 0.0, 4.0, 8.0, 8.0, 8.0, 8.0, 8.0],
             virtual_transient_damping_nm_s_per_rad: 4.0,
             virtual_transient_corner_radps: 8.0,
+            virtual_twist_damping_nm_s_per_rad: 6.0,
+            virtual_twist_rate_filter_s: 0.002,
+            // Off: on this controller the twist damping is not yet stable with the wheel released
+            // on a low-friction column (crates/core/README.md, "Damping across the torsion
+            // bar"). Measured on: [0, 0, 1, 1, 1, 1, 1, 1].
+            virtual_twist_share: [0.0; SCHEDULE_POINTS],
         }
     }
 }
@@ -152,7 +176,9 @@ impl FeelCalibration {
         check_fields!(f, self,
             positive: blend_time_s, virtual_inertia_kg_m2, virtual_damping_ratio,
                 virtual_max_frequency_radps;
-            non_negative: virtual_min_frequency_radps, virtual_transient_damping_nm_s_per_rad;
+            non_negative: virtual_min_frequency_radps, virtual_transient_damping_nm_s_per_rad,
+                virtual_twist_damping_nm_s_per_rad, virtual_twist_rate_filter_s,
+                virtual_twist_share;
             positive: virtual_transient_corner_radps;
         );
         if self
@@ -161,6 +187,9 @@ impl FeelCalibration {
             .any(|w| *w > self.virtual_max_frequency_radps)
         {
             return Err(f.out_of_range("virtual_min_frequency_radps"));
+        }
+        if self.virtual_twist_share.iter().any(|s| *s > 1.0) {
+            return Err(f.out_of_range("virtual_twist_share"));
         }
         Ok(())
     }

@@ -41,11 +41,27 @@ pub struct ReturnToCenterCalibration {
     /// a torque step). 0 stops at once. (A calibration without it stops at once, as before.)
     #[cfg_attr(feature = "serde", serde(default))]
     pub arrival_decel_radps2: f64,
+    /// Largest acceleration of the desired position while the wheel is held (not let go),
+    /// rad/s^2: its rate never steps, even where a
+    /// wheel that the driver swings back faster than the trajectory (the desired position follows
+    /// it) reaches center, where the trajectory stops. Without it the desired position's rate fell
+    /// from the wheel's (1-3 rad/s in a lane change) to zero in one step, and the position loop's
+    /// derivative turned that into a 5-10 Nm kick against the driver. 0: no limit (a calibration
+    /// without it behaves as before).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub desired_accel_limit_radps2: f64,
     /// |torsion-bar torque| below which the wheel counts as released or held, Nm.
     pub release_torque_nm: f64,
     /// How long the release condition must hold before the function engages, s (a torque that
     /// only passes through zero while the driver steers does not engage it).
     pub release_delay_s: f64,
+    /// |steering-wheel rate| below which a wheel without torque counts as held, rad/s: a held
+    /// wheel is nearly still (an on-center weave turns it at a few deg/s), while one that swings
+    /// at rad/s under no torque is being swung by the driver (a lane change's steer-back passes
+    /// center at 2-3 rad/s with under 0.4 Nm) or has been let go, which `let_go_accel_radps2`
+    /// catches without the delay. 0: no limit (a calibration without it behaves as before).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub release_max_rate_radps: f64,
     /// Steering-wheel acceleration toward center, rad/s^2, above which a released wheel counts as
     /// let go (driven back by the aligning torque through the column, not held): then the function
     /// engages without the delay.
@@ -74,8 +90,13 @@ impl Default for ReturnToCenterCalibration {
             min_return_rate_radps: [0.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1],
             // Assumed: from the 0.1 rad/s minimum rate it brakes over the last 1 mrad, in 20 ms.
             arrival_decel_radps2: 5.0,
+            // Off by default: it matters with the twist damping only (crates/core/README.md,
+            // "Damping across the torsion bar"), which is off by default; there 30 rad/s^2.
+            desired_accel_limit_radps2: 0.0,
             release_torque_nm: 0.4,
             release_delay_s: 0.2,
+            // Off by default, as `desired_accel_limit_radps2`; with the twist damping 1 rad/s.
+            release_max_rate_radps: 0.0,
             // Between the ~130 rad/s^2 of a wheel let go at 20 deg, 100 km/h and the 20-40 rad/s^2
             // a light-handed path follower reaches in the lane change (crates/core/README.md).
             let_go_accel_radps2: 40.0,
@@ -98,9 +119,9 @@ impl ReturnToCenterCalibration {
         check_fields!(f, self,
             breakpoints: speed_breakpoints_mps;
             non_negative: return_gain_per_s, max_return_rate_radps, min_return_rate_radps,
-                arrival_decel_radps2;
+                arrival_decel_radps2, desired_accel_limit_radps2;
             positive: release_torque_nm;
-            non_negative: release_delay_s;
+            non_negative: release_delay_s, release_max_rate_radps;
             positive: let_go_accel_radps2;
             positive: steer_torque_nm;
         );
@@ -129,6 +150,13 @@ pub struct ReturnToCenterState {
     pub wanted: bool,
     /// Desired steering-wheel position, rad.
     pub desired_angle_rad: f64,
+    /// Its rate over the last step, rad/s.
+    pub desired_rate_radps: f64,
+    /// The position reference the last step was given, rad.
+    pub last_reference_rad: f64,
+    /// Whether the function engaged on a wheel let go (`let_go_accel_radps2`), until the driver
+    /// steers again.
+    pub let_go: bool,
     /// How long the release condition has held without interruption, s.
     pub released_for_s: f64,
 }
@@ -196,6 +224,7 @@ pub fn update(
     state: &mut ReturnToCenterState,
     hand_torque_nm: f64,
     wheel_angle_rad: f64,
+    steering_wheel_rate_radps: f64,
     steering_wheel_accel_radps2: f64,
     speed_mps: f64,
     reference_rad: f64,
@@ -215,7 +244,10 @@ pub fn update(
         -steering_wheel_accel_radps2
     };
     let let_go = outward_accel < -cal.let_go_accel_radps2;
-    if libm::fabs(t) < cal.release_torque_nm && !returning_actively {
+    let still = cal.release_max_rate_radps <= 0.0
+        || libm::fabs(steering_wheel_rate_radps) < cal.release_max_rate_radps;
+    let released_now = libm::fabs(t) < cal.release_torque_nm && !returning_actively;
+    if released_now && still {
         state.released_for_s = (state.released_for_s + dt_s).min(1.0e3);
     } else {
         state.released_for_s = 0.0;
@@ -224,20 +256,37 @@ pub fn update(
     let at = Located::new(&cal.speed_breakpoints_mps, libm::fabs(speed_mps));
     let w_max = at.interp(&cal.max_return_rate_radps);
     let no_return = w_max <= 0.0;
-    if libm::fabs(t) > cal.steer_torque_nm || returning_actively || no_return {
+    let steering = libm::fabs(t) > cal.steer_torque_nm || returning_actively || no_return;
+    if steering {
         state.wanted = false;
+    }
+    // The latch below clears on the unfiltered torque: the filtered one still reads the release's
+    // torque for tens of ms after the hand has left.
+    if libm::fabs(hand_torque_nm) > cal.steer_torque_nm || no_return {
+        state.let_go = false;
+    }
+    // Let go, seen at once: no hand torque now (unfiltered) and the wheel flung toward center.
+    // The filtered torque the decision reads lags the release by tens of ms, by when the wheel
+    // may have passed its largest acceleration; the latch holds what was seen until the driver
+    // steers again (and tells the virtual wheel at once, see crate::controller).
+    if let_go && libm::fabs(hand_torque_nm) < cal.release_torque_nm && !no_return {
+        state.let_go = true;
+    }
+    if steering {
+        // Off, or ramping off (above).
     } else if state.released_for_s >= cal.release_delay_s {
         // Once the release has lasted: a torque that passes through zero while the driver
         // steers, however slowly (an on-center weave turns the wheel at a few deg/s), does not
         // engage it.
         state.wanted = true;
-    } else if state.released_for_s > 0.0 && let_go {
+    } else if released_now && (let_go || (state.let_go && cal.release_max_rate_radps > 0.0)) {
         // Let go: no hand torque, and the column accelerates the wheel back toward center (a held
         // wheel at a weave's zero crossing accelerates at well under 1 rad/s^2). Engage at once;
         // from off, the ramp jumps to full and the activation rises as 1 - e^(-t / smoothing).
         // Its rate steps only here, where the desired position still equals the reference, so
         // the reference's rate does not step (it is s' (theta_rtc - theta_map)).
         state.wanted = true;
+        state.let_go = true;
         if state.activation <= 0.0 {
             state.ramp = 1.0;
         }
@@ -245,8 +294,12 @@ pub fn update(
 
     if state.activation <= 0.0 {
         // Off: the trajectory waits where the reference is, so engaging starts without a step.
+        if cal.desired_accel_limit_radps2 > 0.0 {
+            state.desired_rate_radps = (reference_rad - state.last_reference_rad) / dt_s;
+        }
         state.desired_angle_rad = reference_rad;
     }
+    state.last_reference_rad = reference_rad;
     let rate = if state.wanted {
         dt_s / cal.engage_time_s
     } else {
@@ -274,12 +327,25 @@ pub fn update(
     };
     // A wheel the driver brings back faster than the trajectory is never held back: the desired
     // position is never farther from center than the wheel itself (on the same side).
-    state.desired_angle_rad =
-        if wheel_angle_rad * next > 0.0 && libm::fabs(wheel_angle_rad) < libm::fabs(next) {
-            wheel_angle_rad
+    let wanted = if wheel_angle_rad * next > 0.0 && libm::fabs(wheel_angle_rad) < libm::fabs(next) {
+        wheel_angle_rad
+    } else {
+        next
+    };
+    // A wheel let go has no hand on it to kick: there the trajectory stops it at center at once.
+    if cal.desired_accel_limit_radps2 > 0.0 {
+        let rate = (wanted - state.desired_angle_rad) / dt_s;
+        let rate = if state.let_go {
+            rate
         } else {
-            next
+            let dv = cal.desired_accel_limit_radps2 * dt_s;
+            rate.clamp(state.desired_rate_radps - dv, state.desired_rate_radps + dv)
         };
+        state.desired_angle_rad += rate * dt_s;
+        state.desired_rate_radps = rate;
+    } else {
+        state.desired_angle_rad = wanted;
+    }
     ReturnToCenterOutput {
         activation: state.activation,
         desired_angle_rad: state.desired_angle_rad,
@@ -345,7 +411,7 @@ mod tests {
             // Released for 0.4 s (engages at 0.2 s), then steering until 1 s, then released.
             let t = i as f64 * dt;
             let hand = if (0.4..1.0).contains(&t) { 2.0 } else { 0.0 };
-            let o = update(&c, &mut s, hand, 0.3, 0.0, 20.0, 0.3, 0.0, k, dt);
+            let o = update(&c, &mut s, hand, 0.3, 0.0, 0.0, 20.0, 0.3, 0.0, k, dt);
             hist = [hist[1], hist[2], o.activation];
             peak = peak.max(o.activation);
             if i >= 2 {
@@ -381,14 +447,14 @@ mod tests {
             (-0.05, 0.5, false),
         ] {
             let mut s = ReturnToCenterState::default();
-            let o = update(&c, &mut s, 0.0, angle, accel, v, angle, angle, k, dt);
+            let o = update(&c, &mut s, 0.0, angle, 0.0, accel, v, angle, angle, k, dt);
             assert_eq!(s.wanted, engages_at_once, "{angle} {accel}");
             assert_eq!(o.activation > 0.0, engages_at_once, "{angle} {accel}");
             // Held (not let go) through the delay: engaged only once it has lasted.
             let mut s = ReturnToCenterState::default();
             let steps = (c.release_delay_s / dt).round() as usize;
             for i in 1..=steps + 2 {
-                update(&c, &mut s, 0.0, angle, 0.0, v, angle, angle, k, dt);
+                update(&c, &mut s, 0.0, angle, 0.0, 0.0, v, angle, angle, k, dt);
                 if i + 1 < steps {
                     assert!(!s.wanted, "{angle}: engaged after {i} steps");
                 }
@@ -408,7 +474,7 @@ mod tests {
         let n = (c.activation_smoothing_s / dt).round() as usize;
         let mut last = 0.0;
         for i in 1..=n {
-            let o = update(&c, &mut s, 0.0, 0.3, -50.0, 20.0, 0.3, 0.3, k, dt);
+            let o = update(&c, &mut s, 0.0, 0.3, 0.0, -50.0, 20.0, 0.3, 0.3, k, dt);
             assert!(o.activation > last, "step {i}");
             last = o.activation;
         }
@@ -442,6 +508,7 @@ mod tests {
                 0.0,
                 theta0,
                 0.0,
+                0.0,
                 35.0 / 3.6,
                 theta0,
                 theta0,
@@ -473,7 +540,7 @@ mod tests {
         // The ramp is down at 0.3 s; the low-passed activation then decays as e^(-t/0.1 s) and
         // snaps to 0 once s * 0.3 rad < 1e-7 rad, after about 0.1 s * ln(3e6) = 1.5 s.
         for _ in 0..2000 {
-            let o = update(&c, &mut s, 2.0, 0.3, 0.0, 20.0, 0.3, 0.3, k, dt);
+            let o = update(&c, &mut s, 2.0, 0.3, 0.0, 0.0, 20.0, 0.3, 0.3, k, dt);
             assert!(last - o.activation <= dt / c.disengage_time_s + 1e-12);
             last = o.activation;
         }
@@ -486,7 +553,7 @@ mod tests {
             ..Default::default()
         };
         for _ in 0..200 {
-            update(&c, &mut s, -0.6, 0.3, 0.0, 20.0, 0.3, 0.0, k, dt);
+            update(&c, &mut s, -0.6, 0.3, 0.0, 0.0, 20.0, 0.3, 0.0, k, dt);
         }
         assert!(!s.wanted);
     }

@@ -432,8 +432,10 @@ impl MpcTracker {
         true
     }
 
-    /// The output: the MPC's move (clipped into the constraints when unconstrained-and-clipped),
-    /// else the fallback as it came.
+    /// The output: the MPC's move (clipped into the constraints when unconstrained-and-clipped,
+    /// and projected onto them when the QP solved it: the interior-point solver meets them only to
+    /// its tolerance, found 1.0e-6 Nm over a 62 Nm limit by `tests/limits.rs`), else the fallback
+    /// as it came.
     fn finish(
         &self,
         input: &MpcInput,
@@ -444,10 +446,10 @@ impl MpcTracker {
         terms: StepTerms,
     ) -> MpcOutput {
         let assist_torque_nm = match status {
-            MpcStatus::ClippedUnconstrained => self
+            MpcStatus::ClippedUnconstrained | MpcStatus::Solved => self
                 .constraints
                 .clip(first_move_nm, input.previous_assist_torque_nm),
-            MpcStatus::Solved | MpcStatus::SolvedUnconstrained => first_move_nm,
+            MpcStatus::SolvedUnconstrained => first_move_nm,
             MpcStatus::Fallback(_) => input.fallback_assist_torque_nm,
         };
         MpcOutput {

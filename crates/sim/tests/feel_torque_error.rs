@@ -178,8 +178,8 @@ fn lane_change(controller: &mut dyn EpsController) -> RunResult {
 
 /// `feel_error_split` says where the felt-torque error comes from (docs/metrics.md). Its parts
 /// sum to the error step by step, so the error's RMS is at most the sum of theirs (and it is
-/// checked). Halving the virtual wheel's transient damping, a change between the map and the
-/// target intensity only, must show in the rendering part: it moves that part, and moves it
+/// checked). Lowering the virtual wheel's damping ratio by 30 %, a change between the map and
+/// the target intensity only, must show in the rendering part: it lowers that part, and moves it
 /// more than either other part. The baseline, without a target feel, has no split.
 #[test]
 fn the_feel_error_split_puts_a_change_of_the_virtual_wheel_in_the_rendering_part() {
@@ -187,7 +187,7 @@ fn the_feel_error_split_puts_a_change_of_the_virtual_wheel_in_the_rendering_part
         &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
     );
     let mut lighter = nominal;
-    lighter.feel.virtual_transient_damping_nm_s_per_rad *= 0.5;
+    lighter.feel.virtual_damping_ratio *= 0.7;
     let mut splits = Vec::new();
     for cal in [&nominal, &lighter] {
         let mut c =
@@ -203,8 +203,8 @@ fn the_feel_error_split_puts_a_change_of_the_virtual_wheel_in_the_rendering_part
             .feel_error_split
             .expect("a personalized run has its feel error's split");
         println!(
-            "transient damping {} Nm s/rad: error {e:.3} Nm = intended {:.3} + rendering {:.3} + tracking {:.3} (RMS)",
-            cal.feel.virtual_transient_damping_nm_s_per_rad,
+            "virtual damping ratio {:.2}: error {e:.3} Nm = intended {:.3} + rendering {:.3} + tracking {:.3} (RMS)",
+            cal.feel.virtual_damping_ratio,
             s.intended_rms_nm,
             s.rendering_rms_nm,
             s.tracking_rms_nm
@@ -230,4 +230,71 @@ fn the_feel_error_split_puts_a_change_of_the_virtual_wheel_in_the_rendering_part
         base.metrics.felt_torque.and_then(|f| f.feel_error_split),
         None
     );
+}
+
+/// The default calibration with the damping across the torsion bar on (an option, off by
+/// default: crates/core/README.md, "Damping across the torsion bar"), as the README measured it.
+fn with_twist_damping() -> Calibration {
+    let mut cal = Calibration::for_vehicle(
+        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
+    );
+    cal.feel.virtual_twist_share = [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0];
+    cal.return_to_center.desired_accel_limit_radps2 = 30.0;
+    cal.return_to_center.release_max_rate_radps = 1.0;
+    cal
+}
+
+fn peak_nm(r: &RunResult) -> f64 {
+    r.metrics
+        .felt_torque
+        .as_ref()
+        .expect("a run carries its felt-torque metrics")
+        .peak_driver_torque_nm
+}
+
+/// With the option on, the normal style's dry lane-change effort is within the 1.3x of
+/// the baseline's (the default's is 1.48x, `felt_torque_bars`), and lighter than the default's.
+#[test]
+fn across_the_torsion_bar_the_normal_lane_change_effort_is_within_1_3x_the_baseline() {
+    let baseline = peak_nm(&lane_change(&mut BaselineController::default()));
+    let default_cal = Calibration::for_vehicle(
+        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
+    );
+    let mut peaks = Vec::new();
+    for cal in [&default_cal, &with_twist_damping()] {
+        let mut c =
+            PersonalizedController::new(cal, Style::Normal).unwrap_or_else(|e| panic!("{e}"));
+        peaks.push(peak_nm(&lane_change(&mut c)));
+    }
+    println!(
+        "dry lane change, normal style: {:.2} Nm by default, {:.2} Nm across the bar; baseline {baseline:.2} Nm",
+        peaks[0], peaks[1]
+    );
+    assert!(
+        peaks[1] <= 1.3 * baseline,
+        "across the bar {:.2} Nm against 1.3 x {baseline:.2} Nm",
+        peaks[1]
+    );
+    assert!(peaks[1] < peaks[0], "lighter than the default: {peaks:?}");
+}
+
+/// With the option on, the on-center weave's felt-torque error is within the 0.5 Nm for
+/// every style (the default misses it, `feel_torque_error_is_within_half_a_newton_metre_on_dry`).
+#[test]
+fn across_the_torsion_bar_the_on_center_feel_error_is_within_half_a_newton_metre() {
+    let cal = with_twist_damping();
+    let mut misses = Vec::new();
+    for style in Style::ALL {
+        let mut c = PersonalizedController::new(&cal, style).unwrap_or_else(|e| panic!("{e}"));
+        let e = run(&mut c)
+            .metrics
+            .felt_torque
+            .and_then(|f| f.feel_torque_error_rms_nm)
+            .expect("a personalized run has a feel error");
+        println!("on-center, {style:?}: feel error {e:.3} Nm");
+        if e.is_nan() || e > 0.5 {
+            misses.push(format!("{style:?}: {e:.3} Nm"));
+        }
+    }
+    assert!(misses.is_empty(), "{misses:#?}");
 }
