@@ -557,4 +557,112 @@ mod tests {
         }
         assert!(!s.wanted);
     }
+
+    /// The two options of the twist damping (crates/core/README.md, "Damping across the torsion
+    /// bar"), as it sets them.
+    fn with_twist_damping_options() -> ReturnToCenterCalibration {
+        ReturnToCenterCalibration {
+            release_max_rate_radps: 1.0,
+            desired_accel_limit_radps2: 30.0,
+            ..Calibration::default().return_to_center
+        }
+    }
+
+    /// With `release_max_rate_radps`, a wheel swung at 2 rad/s with no torque on it (a lane
+    /// change's steer-back through center) is not taken for a held wheel however long it lasts,
+    /// while one that moves at 0.5 rad/s still engages after the release delay; without the
+    /// option the fast one engages too, as before.
+    #[test]
+    fn a_fast_wheel_without_torque_is_not_taken_for_held() {
+        let dt = 0.001;
+        let v = 60.0 / 3.6;
+        for (cal, rate, engages) in [
+            (with_twist_damping_options(), 2.0, false),
+            (with_twist_damping_options(), 0.5, true),
+            (Calibration::default().return_to_center, 2.0, true),
+        ] {
+            let k = coefficients(&cal, dt);
+            let mut s = ReturnToCenterState::default();
+            for _ in 0..((cal.release_delay_s / dt) as usize + 50) {
+                update(&cal, &mut s, 0.0, 0.2, rate, 0.0, v, 0.2, 0.2, k, dt);
+            }
+            assert_eq!(s.wanted, engages, "rate {rate}");
+        }
+    }
+
+    /// With `desired_accel_limit_radps2`, the desired position that follows a wheel swung back
+    /// through center faster than the trajectory never changes its rate by more than the limit
+    /// in one step (it passes center a little and comes back), where it stopped at center in one
+    /// step before.
+    #[test]
+    fn the_desired_position_rate_never_steps_at_center_with_the_limit() {
+        let dt = 0.001;
+        let v = 60.0 / 3.6;
+        for (cal, limited) in [
+            (with_twist_damping_options(), true),
+            (Calibration::default().return_to_center, false),
+        ] {
+            let k = coefficients(&cal, dt);
+            // Engaged on a held wheel at 0.05 rad, then the wheel is swung through center at
+            // 1.2 rad/s without torque.
+            let mut s = ReturnToCenterState {
+                ramp: 1.0,
+                activation: 1.0,
+                wanted: true,
+                desired_angle_rad: 0.05,
+                last_reference_rad: 0.05,
+                ..Default::default()
+            };
+            let mut wheel = 0.05;
+            let mut last = s.desired_angle_rad;
+            let mut last_rate: f64 = 0.0;
+            let mut largest_change: f64 = 0.0;
+            for i in 0..200 {
+                wheel -= 1.2 * dt;
+                update(&cal, &mut s, 0.0, wheel, -1.2, 0.0, v, 0.05, 0.05, k, dt);
+                let rate = (s.desired_angle_rad - last) / dt;
+                if i > 0 {
+                    largest_change = largest_change.max((rate - last_rate).abs());
+                }
+                last = s.desired_angle_rad;
+                last_rate = rate;
+            }
+            let step = cal.desired_accel_limit_radps2 * dt;
+            if limited {
+                assert!(largest_change <= step + 1e-9, "{largest_change} > {step}");
+            } else {
+                assert!(largest_change > 1.0, "stops at once: {largest_change}");
+            }
+        }
+    }
+
+    /// A wheel flung toward center with no hand torque on it latches `let_go` at once, before the
+    /// filtered torque the decision reads has fallen (the release's torque still in it), and the
+    /// latch holds until the driver's torque comes back.
+    #[test]
+    fn a_let_go_latches_at_once_and_clears_when_the_driver_steers() {
+        let cal = with_twist_damping_options();
+        let dt = 0.001;
+        let k = coefficients(&cal, dt);
+        let v = 100.0 / 3.6;
+        // Held at 0.3 rad with 3 Nm (steering), then released: the wheel accelerates back.
+        let mut s = ReturnToCenterState::default();
+        for _ in 0..100 {
+            update(&cal, &mut s, 3.0, 0.3, 0.0, 0.0, v, 0.3, 0.3, k, dt);
+        }
+        assert!(!s.let_go && !s.wanted);
+        let accel = -2.0 * cal.let_go_accel_radps2;
+        update(&cal, &mut s, 0.0, 0.3, -0.1, accel, v, 0.3, 0.3, k, dt);
+        assert!(s.let_go, "latched on the first step");
+        assert!(
+            s.torque_filtered_nm > cal.steer_torque_nm,
+            "before the filter has let go"
+        );
+        for _ in 0..100 {
+            update(&cal, &mut s, 0.0, 0.2, -2.0, 0.0, v, 0.2, 0.2, k, dt);
+        }
+        assert!(s.let_go && s.wanted, "held, and engaged on the latch");
+        update(&cal, &mut s, 2.0, 0.2, 0.0, 0.0, v, 0.2, 0.2, k, dt);
+        assert!(!s.let_go, "cleared by the driver's torque");
+    }
 }
