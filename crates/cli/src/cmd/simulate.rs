@@ -149,7 +149,7 @@ pub struct SimulateArgs {
     /// stick-slip friction, 0.5 m tire relaxation, load transfer and combined slip) or ideal (exact
     /// state, smooth friction, instantaneous tires, static loads). Given, it also sets the
     /// vehicle's relaxation lengths and tire-force model; `--sensors`, `--friction`,
-    /// `--relaxation-length-m` and `--tire-forces` override its parts. Default: ideal
+    /// `--relaxation-length-m` and `--tire-forces` override its parts. Default: realistic
     /// (docs/plant.md, "Plant fidelity").
     #[arg(long, value_enum)]
     plant: Option<PlantArg>,
