@@ -85,8 +85,10 @@ pub struct FeelCalibration {
     /// Over `speed_breakpoints_mps`, 0..1: the share of the virtual wheel's extra damping that
     /// acts across the torsion bar (`virtual_twist_damping_nm_s_per_rad`); the rest is the
     /// transient damping on the wheel's own rate (crates/core/README.md, "Damping across the
-    /// torsion bar"). 0 at 0-20 km/h, where the twist damping feeds the released wheel's mode on
-    /// the bar (9.5 Hz) through the position loop; 1 from 40 km/h.
+    /// torsion bar"). Experimental and off by default (0 everywhere): with the wheel released
+    /// from a large angle at 60 km/h the loop runs away (documented there); do not enable it on a
+    /// vehicle. Measured with 0 at 0-20 km/h, where it feeds the released wheel's mode on the bar
+    /// (9.5 Hz) through the position loop, and 1 from 40 km/h.
     #[cfg_attr(feature = "serde", serde(default))]
     pub virtual_twist_share: [f64; SCHEDULE_POINTS],
 }
