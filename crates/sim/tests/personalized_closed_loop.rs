@@ -334,3 +334,51 @@ fn mpc_tracker_gives_the_same_feel_as_the_pid() {
     assert!((g(&m) / g(&p) - 1.0).abs() < 0.1, "{} vs {}", g(&m), g(&p));
     assert!((t(&m) / t(&p) - 1.0).abs() < 0.1, "{} vs {}", t(&m), t(&p));
 }
+
+/// Released from 90 deg at 60 km/h on dry (5.4 m/s^2, within grip), the wheel comes back without
+/// running away for every style: it overshoots center no more than with the baseline (67 deg
+/// measured) and ends within 2 deg of center. A released wheel's loop that is only conditionally
+/// stable fails here (the damping-across-the-bar option swung the wheel to +556 deg with 63 Nm:
+/// crates/core/README.md, "Damping across the torsion bar"); no other test releases the wheel
+/// from a large angle at this speed.
+#[test]
+fn released_from_90_deg_at_60_kph_the_wheel_returns_no_worse_than_the_baseline() {
+    let s = RunSpec {
+        scenario: match return_to_center::return_to_center(60.0 / 3.6, 90f64.to_radians()) {
+            Ok(s) => s,
+            Err(e) => panic!("scenario: {e}"),
+        },
+        ..spec(ScenarioKind::Return, 1.0, None)
+    };
+    let overshoot = |r: &RunResult| {
+        r.metrics
+            .return_to_center
+            .as_ref()
+            .expect("return metrics")
+            .overshoot_deg
+    };
+    let baseline = overshoot(&run_with(&s, &mut BaselineController::default()));
+    let mut misses = Vec::new();
+    for style in Style::ALL {
+        let mut c = match PersonalizedController::for_plant(&s.plant, style) {
+            Ok(c) => c,
+            Err(e) => panic!("calibration: {e}"),
+        };
+        let r = run_with(&s, &mut c);
+        let m = r.metrics.return_to_center.expect("return metrics");
+        let residual = m
+            .residual_angle_deg_20s
+            .expect("the return scenario runs 20 s");
+        println!(
+            "{style:?}: overshoot {:.1} deg (baseline {baseline:.1}), residual after 20 s {residual:.2} deg",
+            m.overshoot_deg
+        );
+        if !(m.overshoot_deg <= baseline && residual.abs() <= 2.0) {
+            misses.push(format!(
+                "{style:?}: overshoot {:.1} deg (baseline {baseline:.1}), residual {residual:.2} deg",
+                m.overshoot_deg
+            ));
+        }
+    }
+    assert!(misses.is_empty(), "{misses:#?}");
+}
