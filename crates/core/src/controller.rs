@@ -264,7 +264,7 @@ fn step_core<T: PositionTracker>(
     let twist_rate = state.twist_rate_radps;
     // A wheel let go (as return-to-center saw it last step) has no hand to damp against across
     // the bar: there the transient damping acts alone.
-    let let_go = if state.rtc.let_go { 1.0 } else { 0.0 };
+    let let_go = state.rtc.let_go;
     let target_intensity = virtual_wheel(config, state, map_target, twist_rate, let_go, v);
     // The grip-limit handover's weight as the last step left it (this step's is decided below,
     // from this step's grip factor). Fully handed over to the conventional assist, the
@@ -481,14 +481,14 @@ fn step_core<T: PositionTracker>(
 /// loop. Where `feel.virtual_twist_share` is above 0 (an option, off by default), that share of
 /// the transient damping acts instead across the torsion bar, on its twist rate
 /// `twist_rate_radps` (crates/core/README.md, "Damping across the torsion bar"), except on a
-/// wheel let go (`let_go` 1). Semi-implicit Euler, exact enough at frequencies far below 1/dt.
+/// wheel let go (`let_go`). Semi-implicit Euler, exact enough at frequencies far below 1/dt.
 #[inline]
 fn virtual_wheel(
     config: &ControllerConfig,
     state: &mut CoreState,
     map_target: f64,
     twist_rate_radps: f64,
-    let_go: f64,
+    let_go: bool,
     v: f64,
 ) -> f64 {
     let cal = config.calibration();
@@ -514,13 +514,12 @@ fn virtual_wheel(
     // the calibration has none, without the lookups), and that damper, acting on the virtual
     // inertia `J_v` like the transient damping (so its damping ratio does not depend on the map's
     // compliance), in intensity units.
-    let across = if config.twist_damping_on {
-        (1.0 - let_go)
-            * crate::table::interp1(
-                &cal.feel.speed_breakpoints_mps,
-                &cal.feel.virtual_twist_share,
-                libm::fabs(v),
-            )
+    let across = if config.twist_damping_on && !let_go {
+        crate::table::interp1(
+            &cal.feel.speed_breakpoints_mps,
+            &cal.feel.virtual_twist_share,
+            libm::fabs(v),
+        )
     } else {
         0.0
     };

@@ -256,10 +256,6 @@ pub fn update(
     let at = Located::new(&cal.speed_breakpoints_mps, libm::fabs(speed_mps));
     let w_max = at.interp(&cal.max_return_rate_radps);
     let no_return = w_max <= 0.0;
-    let steering = libm::fabs(t) > cal.steer_torque_nm || returning_actively || no_return;
-    if steering {
-        state.wanted = false;
-    }
     // The latch below clears on the unfiltered torque: the filtered one still reads the release's
     // torque for tens of ms after the hand has left.
     if libm::fabs(hand_torque_nm) > cal.steer_torque_nm || no_return {
@@ -272,8 +268,8 @@ pub fn update(
     if let_go && libm::fabs(hand_torque_nm) < cal.release_torque_nm && !no_return {
         state.let_go = true;
     }
-    if steering {
-        // Off, or ramping off (above).
+    if libm::fabs(t) > cal.steer_torque_nm || returning_actively || no_return {
+        state.wanted = false;
     } else if state.released_for_s >= cal.release_delay_s {
         // Once the release has lasted: a torque that passes through zero while the driver
         // steers, however slowly (an on-center weave turns the wheel at a few deg/s), does not

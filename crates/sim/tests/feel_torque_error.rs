@@ -24,25 +24,37 @@ fn plant() -> PlantConfig {
     }
 }
 
-fn run(controller: &mut dyn EpsController) -> RunResult {
+/// `kind` on the dry road with the torque-aware normal driver, logged at `log_rate_hz`.
+fn run_on(kind: ScenarioKind, log_rate_hz: f64, controller: &mut dyn EpsController) -> RunResult {
     let p = plant();
-    let style = StyleParams::typical(Style::Normal);
-    let scenario = standard_scenario(
-        ScenarioKind::OnCenter,
-        &driver_context(&p.vehicle),
-        &style,
-        None,
-    )
-    .unwrap_or_else(|e| panic!("scenario: {e}"));
+    let driver = StyleParams::typical(Style::Normal);
     let spec = RunSpec {
-        scenario,
+        scenario: standard_scenario(kind, &driver_context(&p.vehicle), &driver, None)
+            .unwrap_or_else(|e| panic!("scenario: {e}")),
         plant: p,
-        style,
+        style: driver,
         seed: 1,
         sensors: SensorConfig::default(),
-        log_rate_hz: 1000.0,
+        log_rate_hz,
     };
     run_scenario(&spec, controller).unwrap_or_else(|e| panic!("run: {e}"))
+}
+
+/// The on-center weave, every 1 ms logged (the trace the errors are recomputed from).
+fn run(controller: &mut dyn EpsController) -> RunResult {
+    run_on(ScenarioKind::OnCenter, 1000.0, controller)
+}
+
+/// The dry lane change.
+fn lane_change(controller: &mut dyn EpsController) -> RunResult {
+    run_on(ScenarioKind::Dlc, 10.0, controller)
+}
+
+/// The controller's nominal calibration for the test plant.
+fn nominal_calibration() -> Calibration {
+    Calibration::for_vehicle(
+        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
+    )
 }
 
 /// RMS of torsion-bar torque minus `style`'s prescription over the trace after 0.5 s.
@@ -71,9 +83,7 @@ fn error_against(calibration: &Calibration, style: Style, r: &RunResult) -> f64 
 
 #[test]
 fn each_style_feels_closest_to_its_own_target_and_the_baseline_has_none() {
-    let cal = Calibration::for_vehicle(
-        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
-    );
+    let cal = nominal_calibration();
     let mut lines = Vec::new();
     let mut failures = Vec::new();
     for style in Style::ALL {
@@ -123,25 +133,12 @@ fn each_style_feels_closest_to_its_own_target_and_the_baseline_has_none() {
 #[test]
 #[ignore = "missed: the lane change's felt torque is 1.6-3.4 Nm RMS off the target feel, on-center up to 0.67 Nm (crates/core/README.md)"]
 fn feel_torque_error_is_within_half_a_newton_metre_on_dry() {
-    let cal = Calibration::for_vehicle(
-        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
-    );
+    let cal = nominal_calibration();
     let mut failures = Vec::new();
     for kind in [ScenarioKind::OnCenter, ScenarioKind::Dlc] {
         for style in Style::ALL {
-            let p = plant();
-            let driver = StyleParams::typical(Style::Normal);
-            let spec = RunSpec {
-                scenario: standard_scenario(kind, &driver_context(&p.vehicle), &driver, None)
-                    .unwrap_or_else(|e| panic!("scenario: {e}")),
-                plant: p,
-                style: driver,
-                seed: 1,
-                sensors: SensorConfig::default(),
-                log_rate_hz: 10.0,
-            };
             let mut c = PersonalizedController::new(&cal, style).unwrap_or_else(|e| panic!("{e}"));
-            let r = run_scenario(&spec, &mut c).unwrap_or_else(|e| panic!("run: {e}"));
+            let r = run_on(kind, 10.0, &mut c);
             let e = r
                 .metrics
                 .felt_torque
@@ -155,27 +152,6 @@ fn feel_torque_error_is_within_half_a_newton_metre_on_dry() {
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
-/// The dry lane change with the torque-aware normal driver.
-fn lane_change(controller: &mut dyn EpsController) -> RunResult {
-    let p = plant();
-    let driver = StyleParams::typical(Style::Normal);
-    let spec = RunSpec {
-        scenario: standard_scenario(
-            ScenarioKind::Dlc,
-            &driver_context(&p.vehicle),
-            &driver,
-            None,
-        )
-        .unwrap_or_else(|e| panic!("scenario: {e}")),
-        plant: p,
-        style: driver,
-        seed: 1,
-        sensors: SensorConfig::default(),
-        log_rate_hz: 10.0,
-    };
-    run_scenario(&spec, controller).unwrap_or_else(|e| panic!("run: {e}"))
-}
-
 /// `feel_error_split` says where the felt-torque error comes from (docs/metrics.md). Its parts
 /// sum to the error step by step, so the error's RMS is at most the sum of theirs (and it is
 /// checked). Lowering the virtual wheel's damping ratio by 30 %, a change between the map and
@@ -183,9 +159,7 @@ fn lane_change(controller: &mut dyn EpsController) -> RunResult {
 /// more than either other part. The baseline, without a target feel, has no split.
 #[test]
 fn the_feel_error_split_puts_a_change_of_the_virtual_wheel_in_the_rendering_part() {
-    let nominal = Calibration::for_vehicle(
-        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
-    );
+    let nominal = nominal_calibration();
     let mut lighter = nominal;
     lighter.feel.virtual_damping_ratio *= 0.7;
     let mut splits = Vec::new();
@@ -235,9 +209,7 @@ fn the_feel_error_split_puts_a_change_of_the_virtual_wheel_in_the_rendering_part
 /// The default calibration with the damping across the torsion bar on (an option, off by
 /// default: crates/core/README.md, "Damping across the torsion bar"), as the README measured it.
 fn with_twist_damping() -> Calibration {
-    let mut cal = Calibration::for_vehicle(
-        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
-    );
+    let mut cal = nominal_calibration();
     cal.feel.virtual_twist_share = [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0];
     cal.return_to_center.desired_accel_limit_radps2 = 30.0;
     cal.return_to_center.release_max_rate_radps = 1.0;
@@ -257,9 +229,7 @@ fn peak_nm(r: &RunResult) -> f64 {
 #[test]
 fn across_the_torsion_bar_the_normal_lane_change_effort_is_within_1_3x_the_baseline() {
     let baseline = peak_nm(&lane_change(&mut BaselineController::default()));
-    let default_cal = Calibration::for_vehicle(
-        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant()),
-    );
+    let default_cal = nominal_calibration();
     let mut peaks = Vec::new();
     for cal in [&default_cal, &with_twist_damping()] {
         let mut c =
