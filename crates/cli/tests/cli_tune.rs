@@ -28,10 +28,11 @@ fn schedule_meets_the_margins_over_0_to_140_kph() {
             assert!(gm >= 6.0, "{} km/h {hands}: GM {gm}", 20 * i);
             assert!(pm >= 45.0, "{} km/h {hands}: PM {pm}", 20 * i);
         }
-        // Table 2 side by side, and the schedule equals it above standstill.
+        // Table 2 side by side, and the schedule equals it above 20 km/h (standstill and
+        // 20 km/h have their own points, crates/core/src/position_loop.rs).
         let t2 = &r["table2"];
         assert!(t2["kp"].is_number() && t2["kd_s"].is_number());
-        if i > 0 {
+        if i > 1 {
             assert_eq!(t2["kp"], r["scheduled"]["kp"]);
             assert_eq!(t2["kd_s"], r["scheduled"]["kd_s"]);
         }

@@ -7,7 +7,11 @@
 //! ```
 //!
 //! - **Torque.** A first-order low-pass of `torque_filter_s` on the torsion-bar torque that feeds
-//!   the cancellation (and the derivative of its lead).
+//!   the cancellation (and the derivative of its lead). 20 ms by default: hands off, the torsion
+//!   bar's torque is the steering wheel's own mode (about 9.5 Hz), and cancelled unfiltered it is
+//!   fed straight back to the motor (gain margin 1.6 dB at 20 km/h measured by sine injection;
+//!   10.4-25.3 dB with it, docs/loop-margins.md). The driver's torque that the feel reads is
+//!   not filtered here.
 //! - **Lateral acceleration.** The single-track Kalman observer of [`crate::lateral_observer`],
 //!   driven by the measured column angle and corrected by the chassis bus's a_y and yaw rate.
 
@@ -22,7 +26,7 @@ use crate::vehicle::VehicleCalibration;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct EstimateCalibration {
-    /// Time constant of the low-pass on the torsion-bar torque, s.
+    /// Time constant of the low-pass on the torsion-bar torque the position loop cancels, s.
     pub torque_filter_s: f64,
     /// The lateral-acceleration observer ([`crate::lateral_observer`]). A calibration without this
     /// table runs without it (a_y read as measured).
@@ -35,7 +39,7 @@ impl Default for EstimateCalibration {
     /// [`crate::calibration::Calibration::for_vehicle`] for the vehicle's observer).
     fn default() -> Self {
         Self {
-            torque_filter_s: 0.001,
+            torque_filter_s: 0.02,
             lateral_observer: LateralObserverCalibration::default(),
         }
     }

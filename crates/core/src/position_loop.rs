@@ -73,13 +73,20 @@ pub const TABLE2_KP: [f64; SCHEDULE_POINTS] = [9.10, 8.52, 8.21, 6.37, 4.23, 2.7
 /// Table 2 of the paper: D over 0..140 km/h, s.
 pub const TABLE2_KD_S: [f64; SCHEDULE_POINTS] = [0.12, 0.23, 0.56, 0.68, 0.87, 0.86, 0.84, 0.73];
 
-/// Default P schedule: Table 2, except at standstill (see [`DEFAULT_KD_S`]).
+/// Default P schedule: Table 2, except at standstill (see [`DEFAULT_KD_S`]; D also differs at
+/// 20 km/h).
 pub const DEFAULT_KP: [f64; SCHEDULE_POINTS] = [1.44, 8.52, 8.21, 6.37, 4.23, 2.78, 2.02, 1.69];
-/// Default D schedule, s: Table 2, except at standstill. On the plant contract's steering, Table 2's
-/// standstill point (P 9.10, D 0.12) has a phase margin of only about 30 deg, because the tire twist
-/// makes the column a lightly damped 2.5 Hz resonator; the default there is the
-/// [`crate::tuning::design_gains`] point for 160 rad/s (the bandwidth Table 2 has at 100-140 km/h).
-pub const DEFAULT_KD_S: [f64; SCHEDULE_POINTS] = [0.65, 0.23, 0.56, 0.68, 0.87, 0.86, 0.84, 0.73];
+/// Default D schedule, s: Table 2, except at standstill and 20 km/h.
+/// - Standstill: on the plant contract's steering, Table 2's point (P 9.10, D 0.12) has a phase
+///   margin of only about 30 deg, because the tire twist makes the column a lightly damped 2.5 Hz
+///   resonator; the default there is the [`crate::tuning::design_gains`] point for 160 rad/s (the
+///   bandwidth Table 2 has at 100-140 km/h).
+/// - 20 km/h: D 1.0 s instead of 0.23 s. Table 2's point has the lowest D-to-P ratio of the
+///   schedule; with the wheel held stiffly (the steering robot) the loop measured by sine
+///   injection then has 3.6 dB and 25 deg at a 2 Hz hold mode (docs/loop-margins.md). 1.0 s has
+///   the largest worst-case phase margin of a sweep of 0.6-1.1 s (every style, hands off, firm
+///   and robot, 5-35 km/h: 30, 37, 38, 43, 46 and 46 deg); more D loses phase at 40 Hz.
+pub const DEFAULT_KD_S: [f64; SCHEDULE_POINTS] = [0.65, 1.0, 0.56, 0.68, 0.87, 0.86, 0.84, 0.73];
 
 impl PositionLoopCalibration {
     /// Table 2's schedule (with the standstill point of [`DEFAULT_KP`]) and the inverse steering

@@ -143,8 +143,8 @@ fn comparison(rows: &[TuneRow]) -> String {
         "The schedule is Table 2's P and D".to_string()
     } else {
         format!(
-            "The schedule is Table 2's P and D except at {} (Table 2's point has too little phase \
-             margin on this steering)",
+            "The schedule is Table 2's P and D except at {} (Table 2's points have too little \
+             phase margin on this steering: crates/core/src/position_loop.rs)",
             differs.join(", ")
         )
     };

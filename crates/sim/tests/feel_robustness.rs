@@ -212,7 +212,8 @@ fn the_assist_never_runs_away_on_a_varied_plant() {
 }
 
 // With the torque-aware driver (the default since 2026-12-18) and the virtual wheel's frequency
-// floor, 88 of the 288 figures are beyond 15 %.
+// floor, 88 of the 288 figures were beyond 15 %; with the 20 ms filter on the cancelled torque and
+// D 1.0 s at 20 km/h (2026-12-22, docs/loop-margins.md), 75.
 // Bar missed (issue 10, item 5), measured 2026-12-18 with the earlier servo driver (docs/loop-margins.md, "The feel under the
 // plant variations"): 82 of 288 (scenario, tracker, style, variation, metric) beyond 15 %. Softer
 // tires (tire_stiffness=0.8) move every ripple by +25 to +143 % and the lane change's assist-rate
@@ -220,7 +221,7 @@ fn the_assist_never_runs_away_on_a_varied_plant() {
 // (softer tires) and the lane change's peak torque by up to +40 %. Column friction, relaxation
 // length and sensor delay stay within 15 % but for a few ripple and rate figures. Not loosened.
 #[test]
-#[ignore = "issue 10 bar missed: 88 of 288 feel figures beyond 15 % under the plant variations (82 with the earlier servo driver); docs/loop-margins.md"]
+#[ignore = "issue 10 bar missed: 75 of 288 feel figures beyond 15 % under the plant variations (88 before 2026-12-22); docs/loop-margins.md"]
 fn feel_metrics_stay_within_15_percent_of_nominal_under_every_variation() {
     let missed = beyond(
         0.15,

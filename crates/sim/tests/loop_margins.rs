@@ -128,6 +128,20 @@ fn nominal_rows() -> &'static Vec<Row> {
     })
 }
 
+/// Fails naming every row under GM 6 dB / PM 45 deg.
+fn assert_all_meet_the_bar<'a>(rows: impl Iterator<Item = &'a Row>) {
+    let missed: Vec<String> = rows
+        .filter(|r| !r.m.margins.meets(MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG))
+        .map(Row::line)
+        .collect();
+    assert!(
+        missed.is_empty(),
+        "{} missed:\n{}",
+        missed.len(),
+        missed.join("\n")
+    );
+}
+
 #[test]
 fn hands_off_the_torque_sensor_resonates_at_the_wheel_on_torsion_bar_mode() {
     // Hands off, the steering wheel is an inertia on the torsion bar, driven through it by the
@@ -171,6 +185,54 @@ fn hands_off_the_torque_sensor_resonates_at_the_wheel_on_torsion_bar_mode() {
 }
 
 #[test]
+fn with_the_pid_tracker_the_nominal_loop_has_6_db_and_45_deg_in_every_condition() {
+    // Issue 10's bar for the PID tracker on the nominal plant: every style, every hand condition
+    // from hands off to the steering robot, 0-140 km/h. It rests on two defaults measured here
+    // (docs/loop-margins.md): the 20 ms low-pass on the torque the position loop cancels (hands
+    // off, the wheel-on-torsion-bar mode fed back through it left 1.6 dB at 20 km/h) and the
+    // position loop's D at 20 km/h (Table 2's 0.23 s leaves the robot's hold mode near 2 Hz with
+    // too little phase; next test).
+    assert_all_meet_the_bar(nominal_rows().iter().filter(|r| r.tracker == Tracker::Pid));
+}
+
+#[test]
+fn table2_d_at_20_kph_is_why_the_default_differs_there() {
+    // With Table 2's D at 20 km/h (0.23 s, P 8.52) the steering robot's stiff hold and the
+    // virtual wheel form a mode near 2 Hz that the loop closes with too little margin; the
+    // default's 1.0 s gives it the phase (docs/loop-margins.md, the D sweep).
+    let plant = nominal();
+    let measure_with = |kd_s: f64| {
+        let mut cal = steerfeel_core::Calibration::for_vehicle(
+            &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant),
+        );
+        cal.position_loop.kd_s[1] = kd_s;
+        let spec = LoopMarginSpec::standard(
+            plant.clone(),
+            HandCondition::Robot,
+            StyleParams::typical(Style::Normal),
+            20.0 / 3.6,
+        );
+        measure_loop_margins(&spec, &mut || {
+            Tracker::Pid
+                .controller_with(&cal, &plant, Style::Normal)
+                .expect("valid calibration")
+        })
+        .expect("measures")
+        .margins
+    };
+    let table2 = measure_with(steerfeel_core::calibration::TABLE2_KD_S[1]);
+    let default = measure_with(steerfeel_core::calibration::DEFAULT_KD_S[1]);
+    assert!(
+        !table2.meets(MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG),
+        "Table 2's D: {table2:?}"
+    );
+    assert!(
+        default.meets(MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG),
+        "default D: {default:?}"
+    );
+}
+
+#[test]
 fn every_loop_stays_bounded_under_the_injection() {
     // The injected 3.6 Nm sines, stepped from 0.3 to 80 Hz, leave the wheel within 20 deg of
     // center and every measured point finite in every condition (an unstable loop or a limit
@@ -190,13 +252,12 @@ fn every_loop_stays_bounded_under_the_injection() {
     }
 }
 
-// Bar missed (issue 10, items 2 and 5), measured on 2026-12-18 (docs/loop-margins.md): PID hands
-// off at 20 km/h has a gain margin of 1.6 dB at the 9.5 Hz wheel mode, the robot at 20 km/h 3.6 dB
-// and 25 deg at 2 Hz; MPC has phase margins of 10-26 deg hands off and 37-52 deg hands on; six
-// plant variations move these by a few dB and degrees (PID with relaxation_length=1.5: robot
-// 20 km/h 0.9 dB, 5 deg). Not loosened.
+// Bar missed (issue 10, items 2 and 5), measured on 2026-12-22 (docs/loop-margins.md): the PID
+// tracker meets it nominally (test above) and in 115 of 120 varied conditions (all five misses at
+// 20 km/h: column_friction=1.5 firm 1.8 dB, relaxation_length=1.5 robot 0.2 dB / 1 deg); MPC has
+// phase margins of 11-26 deg hands off and 35-52 deg hands on. Not loosened.
 #[test]
-#[ignore = "issue 10 bar missed: PID hands off 20 km/h GM 1.6 dB, robot 20 km/h 3.6 dB / 25 deg; MPC PM 10-52 deg (docs/loop-margins.md)"]
+#[ignore = "issue 10 bar missed: PID 5 of 120 varied conditions at 20 km/h (relaxation_length=1.5 robot 0.2 dB); MPC PM 11-52 deg (docs/loop-margins.md)"]
 fn the_loop_has_6_db_and_45_deg_in_every_condition_nominal_and_varied() {
     let mut jobs = Vec::new();
     for tracker in [Tracker::Pid, Tracker::Mpc] {
@@ -205,16 +266,5 @@ fn the_loop_has_6_db_and_45_deg_in_every_condition_nominal_and_varied() {
         }
     }
     let varied = measure(jobs, &SPEEDS_KPH);
-    let missed: Vec<String> = nominal_rows()
-        .iter()
-        .chain(&varied)
-        .filter(|r| !r.m.margins.meets(MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG))
-        .map(Row::line)
-        .collect();
-    assert!(
-        missed.is_empty(),
-        "{} missed:\n{}",
-        missed.len(),
-        missed.join("\n")
-    );
+    assert_all_meet_the_bar(nominal_rows().iter().chain(&varied));
 }

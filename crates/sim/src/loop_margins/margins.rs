@@ -61,8 +61,36 @@ fn wrap_deg(a: f64) -> f64 {
     }
 }
 
-/// The margins of `response` (`L(jw)` as `(re, im)`) sampled at `frequencies_hz` (increasing).
-pub fn stability_margins(frequencies_hz: &[f64], response: &[(f64, f64)]) -> StabilityMargins {
+/// Where the sampled response crosses, between the measured points `index` and `index + 1`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Crossing {
+    /// The lower of the two bracketing points.
+    pub index: usize,
+    /// Interpolated frequency of the crossing, Hz.
+    pub hz: f64,
+    /// What crosses there.
+    pub kind: CrossingKind,
+}
+
+/// A gain or a phase crossover.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CrossingKind {
+    /// `|L|` passes 1; the phase margin there, deg.
+    Gain {
+        /// `180 - |arg L|`, deg.
+        phase_margin_deg: f64,
+    },
+    /// The unwrapped phase passes -180 deg (mod 360); `-20 log10 |L|` there, dB (negative where
+    /// `|L| > 1`).
+    Phase {
+        /// `-20 log10 |L|`, dB.
+        margin_db: f64,
+    },
+}
+
+/// Every gain and phase crossover of `response` (`L(jw)` as `(re, im)`) sampled at
+/// `frequencies_hz` (increasing), in order of frequency within each bracket.
+pub fn crossings(frequencies_hz: &[f64], response: &[(f64, f64)]) -> Vec<Crossing> {
     let n = frequencies_hz.len().min(response.len());
     let db: Vec<f64> = response[..n]
         .iter()
@@ -81,9 +109,7 @@ pub fn stability_margins(frequencies_hz: &[f64], response: &[(f64, f64)]) -> Sta
     }
     let logf: Vec<f64> = frequencies_hz[..n].iter().map(|f| f.log10()).collect();
     let at = |i: usize, t: f64, v: &[f64]| v[i] + t * (v[i + 1] - v[i]);
-    let (mut gm, mut gm_hz) = (None::<f64>, None);
-    let (mut lgm, mut lgm_hz) = (None::<f64>, None);
-    let (mut pm, mut pm_hz) = (None::<f64>, None);
+    let mut found = Vec::new();
     for i in 0..n.saturating_sub(1) {
         // A zero or non-finite point (nothing came back) has no phase to cross with.
         if !(db[i].is_finite() && db[i + 1].is_finite()) {
@@ -92,11 +118,13 @@ pub fn stability_margins(frequencies_hz: &[f64], response: &[(f64, f64)]) -> Sta
         // Gain crossover: 0 dB between i and i + 1.
         if (db[i] >= 0.0) != (db[i + 1] >= 0.0) {
             let t = db[i] / (db[i] - db[i + 1]);
-            let margin = 180.0 - wrap_deg(at(i, t, &phase)).abs();
-            if pm.is_none_or(|p| margin < p) {
-                pm = Some(margin);
-                pm_hz = Some(10f64.powf(at(i, t, &logf)));
-            }
+            found.push(Crossing {
+                index: i,
+                hz: 10f64.powf(at(i, t, &logf)),
+                kind: CrossingKind::Gain {
+                    phase_margin_deg: 180.0 - wrap_deg(at(i, t, &phase)).abs(),
+                },
+            });
         }
         // Phase crossovers: every -180 + 360 k between the two phases.
         let (lo, hi) = (phase[i].min(phase[i + 1]), phase[i].max(phase[i + 1]));
@@ -109,18 +137,45 @@ pub fn stability_margins(frequencies_hz: &[f64], response: &[(f64, f64)]) -> Sta
             } else {
                 (target - phase[i]) / span
             };
-            let margin = -at(i, t, &db);
-            let hz = Some(10f64.powf(at(i, t, &logf)));
-            if margin >= 0.0 {
-                if gm.is_none_or(|g| margin < g) {
-                    gm = Some(margin);
-                    gm_hz = hz;
-                }
-            } else if lgm.is_none_or(|g| -margin < g) {
-                lgm = Some(-margin);
-                lgm_hz = hz;
-            }
+            found.push(Crossing {
+                index: i,
+                hz: 10f64.powf(at(i, t, &logf)),
+                kind: CrossingKind::Phase {
+                    margin_db: -at(i, t, &db),
+                },
+            });
             k += 1.0;
+        }
+    }
+    found
+}
+
+/// The margins of `response` (`L(jw)` as `(re, im)`) sampled at `frequencies_hz` (increasing).
+pub fn stability_margins(frequencies_hz: &[f64], response: &[(f64, f64)]) -> StabilityMargins {
+    let n = frequencies_hz.len().min(response.len());
+    let (mut gm, mut gm_hz) = (None::<f64>, None);
+    let (mut lgm, mut lgm_hz) = (None::<f64>, None);
+    let (mut pm, mut pm_hz) = (None::<f64>, None);
+    for c in crossings(frequencies_hz, response) {
+        match c.kind {
+            CrossingKind::Gain { phase_margin_deg } => {
+                if pm.is_none_or(|p| phase_margin_deg < p) {
+                    pm = Some(phase_margin_deg);
+                    pm_hz = Some(c.hz);
+                }
+            }
+            CrossingKind::Phase { margin_db } if margin_db >= 0.0 => {
+                if gm.is_none_or(|g| margin_db < g) {
+                    gm = Some(margin_db);
+                    gm_hz = Some(c.hz);
+                }
+            }
+            CrossingKind::Phase { margin_db } => {
+                if lgm.is_none_or(|g| -margin_db < g) {
+                    lgm = Some(-margin_db);
+                    lgm_hz = Some(c.hz);
+                }
+            }
         }
     }
     let (mut mm, mut mm_hz) = (f64::INFINITY, f64::NAN);

@@ -13,14 +13,16 @@
 //! `measure_cycles` (and at least `measure_min_s`) are measured, the frequency rounded so that
 //! they span a whole number of 1 ms steps. Further runs, each with a fresh controller from the
 //! same run-in, add the midpoints where neighbouring points differ too much (a lightly damped mode
-//! between them), up to `refinement_passes` times.
+//! between them), up to `refinement_passes` times; then up to `crossover_passes` runs bracket
+//! each gain and phase crossover tightly, so the margins do not rest on interpolating across a
+//! steep part of the response.
 
 mod hands;
 mod injected;
 mod margins;
 
 pub use hands::{HandCondition, HandHold};
-pub use margins::{stability_margins, StabilityMargins};
+pub use margins::{crossings, stability_margins, Crossing, CrossingKind, StabilityMargins};
 
 use crate::closed_loop::{ClosedLoop, SpeedControl, STEP_S};
 use crate::controller::EpsController;
@@ -77,6 +79,9 @@ pub struct LoopMarginSpec {
     pub measure_min_s: f64,
     /// Passes that add midpoints where neighbouring points differ too much (0: the grid alone).
     pub refinement_passes: u32,
+    /// Passes that add two points close around each crossover whose bracket is wider than
+    /// [`CROSSOVER_BRACKET`] (0: none).
+    pub crossover_passes: u32,
     /// Seed of the sensor noise.
     pub seed: u64,
 }
@@ -85,7 +90,8 @@ impl LoopMarginSpec {
     /// The standard measurement: 0.3-80 Hz at [`POINTS_PER_OCTAVE`] points per octave; an
     /// amplitude of three times the column's breakaway friction ([`AMPLITUDE_PER_BREAKAWAY`]); 2 s
     /// of run-in; at each frequency 2 cycles (at least 1 s) discarded and 4 cycles (at least 2 s)
-    /// measured; up to three refinement passes; on center; the default sensors.
+    /// measured; up to three refinement passes and two crossover passes; on center; the default
+    /// sensors.
     pub fn standard(
         plant: PlantConfig,
         hands: HandCondition,
@@ -108,6 +114,7 @@ impl LoopMarginSpec {
             measure_cycles: 4.0,
             measure_min_s: 2.0,
             refinement_passes: 3,
+            crossover_passes: 2,
             seed: 1,
         }
     }
@@ -309,11 +316,43 @@ pub const REFINE_PHASE_DEG: f64 = 20.0;
 /// Largest magnitude change between neighbouring points before a midpoint is added, dB.
 pub const REFINE_MAGNITUDE_DB: f64 = 3.0;
 
+/// Widest bracket (ratio of its two frequencies) a crossover may sit in before it is measured
+/// more closely: 0.5 %, against the grid's 9 %.
+pub const CROSSOVER_BRACKET: f64 = 1.005;
+/// The two points added around an interpolated crossover at `f` are `f / CROSSOVER_OFFSET` and
+/// `f * CROSSOVER_OFFSET` (where they fall inside the bracket).
+pub const CROSSOVER_OFFSET: f64 = 1.002;
+
+/// Frequencies close around each crossover of `points` whose bracket is wider than
+/// [`CROSSOVER_BRACKET`]. Across a steep stretch (a mode near the crossover) the linear
+/// interpolation between two grid points can be off by a dB or more; measured within 0.2 % of
+/// the crossover, the response there is read, not interpolated.
+fn crossover_refinements(points: &[Point]) -> Vec<f64> {
+    let f: Vec<f64> = points.iter().map(|p| p.frequency_hz).collect();
+    let l: Vec<(f64, f64)> = points.iter().map(|p| p.loop_response).collect();
+    let mut extra = Vec::new();
+    for c in crossings(&f, &l) {
+        let (lo, hi) = (f[c.index], f[c.index + 1]);
+        if hi / lo <= CROSSOVER_BRACKET {
+            continue;
+        }
+        for x in [c.hz / CROSSOVER_OFFSET, c.hz * CROSSOVER_OFFSET] {
+            if x > lo * 1.0005 && x < hi / 1.0005 {
+                extra.push(x);
+            }
+        }
+    }
+    extra.sort_by(f64::total_cmp);
+    extra.dedup_by(|a, b| *a / *b < 1.0005);
+    extra
+}
+
 /// Measures the loop with a fresh controller from `make_controller` for each pass and reads the
 /// margins. The first pass covers `spec.frequencies_hz`; each of up to `spec.refinement_passes`
 /// further passes measures the midpoints where neighbouring points differ too much
-/// ([`REFINE_PHASE_DEG`], [`REFINE_MAGNITUDE_DB`]), from the same run-in (the same deterministic
-/// operating point).
+/// ([`REFINE_PHASE_DEG`], [`REFINE_MAGNITUDE_DB`]), and each of up to `spec.crossover_passes`
+/// the points close around the crossovers ([`CROSSOVER_BRACKET`]), from the same run-in (the
+/// same deterministic operating point).
 pub fn measure_loop_margins(
     spec: &LoopMarginSpec,
     make_controller: &mut dyn FnMut() -> Box<dyn EpsController>,
@@ -321,10 +360,15 @@ pub fn measure_loop_margins(
     check(spec)?;
     let (mut points, mut max_dev) =
         run_pass(spec, &spec.frequencies_hz, make_controller().as_mut())?;
-    for _ in 0..spec.refinement_passes {
-        let extra = refinements(&points);
+    let passes = (0..spec.refinement_passes)
+        .map(|_| refinements as fn(&[Point]) -> Vec<f64>)
+        .chain(
+            (0..spec.crossover_passes).map(|_| crossover_refinements as fn(&[Point]) -> Vec<f64>),
+        );
+    for pass in passes {
+        let extra = pass(&points);
         if extra.is_empty() {
-            break;
+            continue;
         }
         let (more, dev) = run_pass(spec, &extra, make_controller().as_mut())?;
         max_dev = max_dev.max(dev);
@@ -343,4 +387,53 @@ pub fn measure_loop_margins(
         torsion_bar_response,
         max_angle_deviation_rad: max_dev,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::TAU;
+
+    /// `L(jw) = K / (jw (jw + 1) (jw + 2))` on the grid, as measured points.
+    fn third_order_points(k: f64, frequencies_hz: &[f64]) -> Vec<Point> {
+        frequencies_hz
+            .iter()
+            .map(|&f| {
+                let w = TAU * f;
+                let (re, im) = (-3.0 * w * w, 2.0 * w - w * w * w);
+                let d = re * re + im * im;
+                Point {
+                    frequency_hz: f,
+                    loop_response: (k * re / d, -k * im / d),
+                    torsion_bar_response: (0.0, 0.0),
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn each_crossover_gets_two_points_close_around_it_once() {
+        // K = 1.5: gain crossover near 0.1 Hz, phase crossover at sqrt(2) rad/s (0.225 Hz).
+        let grid = log_grid(0.02, 2.0, POINTS_PER_OCTAVE);
+        let points = third_order_points(1.5, &grid);
+        let extra = crossover_refinements(&points);
+        assert_eq!(extra.len(), 4, "{extra:?}");
+        let phase_crossover_hz = 2f64.sqrt() / TAU;
+        assert!(
+            extra
+                .iter()
+                .any(|f| (f / phase_crossover_hz - 1.0).abs() < 0.01),
+            "{extra:?}"
+        );
+        // Measured there, the brackets are narrow enough: nothing more to add.
+        let mut all: Vec<f64> = grid.iter().chain(&extra).copied().collect();
+        all.sort_by(f64::total_cmp);
+        let refined = third_order_points(1.5, &all);
+        assert!(crossover_refinements(&refined).is_empty());
+        // And the margins read off the refined points are the exact ones.
+        let f: Vec<f64> = refined.iter().map(|p| p.frequency_hz).collect();
+        let l: Vec<(f64, f64)> = refined.iter().map(|p| p.loop_response).collect();
+        let m = stability_margins(&f, &l);
+        assert!((m.gain_margin_db.unwrap() - 20.0 * (6.0 / 1.5f64).log10()).abs() < 0.01);
+    }
 }
