@@ -360,13 +360,12 @@ pub fn measure_loop_margins(
     check(spec)?;
     let (mut points, mut max_dev) =
         run_pass(spec, &spec.frequencies_hz, make_controller().as_mut())?;
-    let passes = (0..spec.refinement_passes)
-        .map(|_| refinements as fn(&[Point]) -> Vec<f64>)
-        .chain(
-            (0..spec.crossover_passes).map(|_| crossover_refinements as fn(&[Point]) -> Vec<f64>),
-        );
-    for pass in passes {
-        let extra = pass(&points);
+    for pass in 0..spec.refinement_passes + spec.crossover_passes {
+        let extra = if pass < spec.refinement_passes {
+            refinements(&points)
+        } else {
+            crossover_refinements(&points)
+        };
         if extra.is_empty() {
             continue;
         }
