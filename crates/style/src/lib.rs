@@ -10,6 +10,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod bpnn;
+pub mod ceiling;
 pub mod column_map;
 pub mod error;
 pub mod fcm;

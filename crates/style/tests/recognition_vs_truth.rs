@@ -234,7 +234,9 @@ fn one_shot_meets_the_issues_bars_against_truth() {
 // driver, the driver features and FCM over the drivers (the defaults since 2026-12-22):
 // continuous mean 0.89 (0.85 / 0.95 / 1.00 / 0.85 / 0.80; bar 0.95). FCM itself puts 0-14 % of
 // the training drivers (by their plurality event label) in another style's cluster, and the whole course's evidence cannot do
-// better than the clusters. Not loosened (crates/style/README.md).
+// better than the clusters. FCM run on the exact latent parameters the features see reaches
+// 0.941 in expectation and 0.96 on these seeds (`tests/fcm_ceiling.rs`). Not loosened
+// (crates/style/README.md, "The FCM ceiling").
 #[test]
 #[ignore = "issue 11 bar missed: continuous vs truth mean 0.89 (bar 0.95); crates/style/README.md"]
 fn continuous_meets_the_issues_bar_against_truth() {

@@ -102,8 +102,8 @@ impl StyleDistribution {
 }
 
 impl StyleParams {
-    /// Every drawn parameter, in field order (that of [`StyleDistribution::spreads`]).
-    pub(super) fn values(&self) -> [f64; 10] {
+    /// Every drawn parameter, in field order (that of `StyleDistribution::spreads`).
+    pub fn values(&self) -> [f64; 10] {
         [
             self.lateral_accel_tolerance_mps2,
             self.straight_speed_mps,
