@@ -12,19 +12,38 @@
 use crate::error::CalibrationError;
 use crate::filters::{lowpass_coefficient, FilteredDerivative};
 use crate::intensity::{steady_state_intensity_per_angle, IntensityCalibration};
-use crate::schedule::{CHASSIS_POINTS, CHASSIS_SPEEDS_MPS};
+use crate::schedule::{CHASSIS_POINTS, CHASSIS_SPEEDS_MPS, SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
 use crate::table::interp1;
 use crate::table::smoothstep;
 use crate::validate::{check_fields, Fields};
 use crate::vehicle::VehicleCalibration;
+
+/// Default `kp_speed_share`: a third of `kp` (0.5) up to 20 km/h, all of it from 40 km/h. At
+/// 20 km/h a gain of 0.5 is the largest tried (0.5, 0.6, 1.0, 1.5) that keeps 6 dB / 45 deg with
+/// the steering robot under the plant variations (docs/loop-margins.md).
+pub const DEFAULT_KP_SPEED_SHARE: [f64; SCHEDULE_POINTS] =
+    [1.0 / 3.0, 1.0 / 3.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0];
+
+#[cfg(feature = "serde")]
+fn all_of_kp() -> [f64; SCHEDULE_POINTS] {
+    [1.0; SCHEDULE_POINTS]
+}
 
 /// Vehicle-motion loop (paper §3.2, Fig. 6).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct VehicleLoopCalibration {
-    /// Proportional gain, dimensionless (intensity per intensity).
+    /// Proportional gain, dimensionless (intensity per intensity), before `kp_speed_share`.
     pub kp: f64,
+    /// Over Table 2's speeds ([`SCHEDULE_SPEEDS_MPS`], 0, 20, ..., 140 km/h; linear between,
+    /// held beyond), the share of `kp` used at each speed (all ones, `kp` everywhere, when a file
+    /// leaves it out). The loop closes through the tires' relaxation lag `sigma / u`, which grows
+    /// as the speed falls (0.09 s at 20 km/h for a 0.5 m relaxation length, 0.03 s at 60 km/h),
+    /// and at 20 km/h with a stiff hold on the wheel it is where the margins are thinnest
+    /// (docs/loop-margins.md, "The vehicle loop's gain at 20 km/h").
+    #[cfg_attr(feature = "serde", serde(default = "all_of_kp"))]
+    pub kp_speed_share: [f64; SCHEDULE_POINTS],
     /// Integral gain, 1/s.
     pub ki_per_s: f64,
     /// Derivative gain, s.
@@ -68,6 +87,7 @@ impl VehicleLoopCalibration {
         }
         Self {
             kp: 1.5,
+            kp_speed_share: DEFAULT_KP_SPEED_SHARE,
             ki_per_s: 1.5,
             kd_s: 0.0,
             derivative_filter_s: 0.02,
@@ -88,7 +108,7 @@ impl VehicleLoopCalibration {
     pub fn validate(&self, section: &'static str) -> Result<(), CalibrationError> {
         let f = Fields::new(section);
         check_fields!(f, self,
-            non_negative: kp, ki_per_s, kd_s;
+            non_negative: kp, kp_speed_share, ki_per_s, kd_s;
             positive: derivative_filter_s;
             non_negative: integrator_limit_mps2, correction_limit_mps2;
         );
@@ -161,6 +181,16 @@ pub fn angle_per_intensity(cal: &VehicleLoopCalibration, speed_mps: f64) -> f64 
         &cal.angle_per_intensity_rad_per_mps2,
         libm::fabs(speed_mps),
     )
+}
+
+/// The proportional gain at `speed_mps`: `kp` times `kp_speed_share` at that speed.
+pub fn proportional_gain(cal: &VehicleLoopCalibration, speed_mps: f64) -> f64 {
+    cal.kp
+        * interp1(
+            &SCHEDULE_SPEEDS_MPS,
+            &cal.kp_speed_share,
+            libm::fabs(speed_mps),
+        )
 }
 
 /// Inputs of one vehicle-loop step.
@@ -279,7 +309,7 @@ pub fn update(
         * state
             .derivative
             .update(error, coefficients.derivative, dt_s);
-    let p = cal.kp * error;
+    let p = proportional_gain(cal, input.speed_mps) * error;
     let pd_weight = input.correction_weight * effective_grip;
     let correction = (pd_weight * (p + d) + state.integral_mps2)
         .clamp(-cal.correction_limit_mps2, cal.correction_limit_mps2);
@@ -312,6 +342,24 @@ mod tests {
             measured_weight: 1.0,
             correction_weight: 1.0,
         }
+    }
+
+    #[test]
+    fn the_proportional_gain_is_a_third_up_to_20_kph_and_all_from_40() {
+        let c = Calibration::default().vehicle_loop;
+        let kph = |v: f64| proportional_gain(&c, v / 3.6);
+        assert!((kph(0.0) - c.kp / 3.0).abs() < 1e-12);
+        assert!((kph(20.0) - c.kp / 3.0).abs() < 1e-12);
+        assert!((kph(30.0) - 2.0 * c.kp / 3.0).abs() < 1e-12);
+        assert_eq!(kph(40.0), c.kp);
+        assert_eq!(kph(60.0), c.kp);
+        assert_eq!(kph(-60.0), c.kp);
+        // A share of all ones is the unscheduled gain.
+        let flat = VehicleLoopCalibration {
+            kp_speed_share: [1.0; SCHEDULE_POINTS],
+            ..c
+        };
+        assert_eq!(proportional_gain(&flat, 5.0), c.kp);
     }
 
     #[test]

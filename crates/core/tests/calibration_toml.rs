@@ -78,3 +78,24 @@ fn missing_sections_and_keys_are_refused_by_name() {
         .join("\n");
     assert!(parse_error(&no_key).contains("fault_ramp_nm_per_s"));
 }
+
+#[test]
+fn a_file_without_the_vehicle_loops_speed_share_keeps_kp_at_every_speed() {
+    // Written before `vehicle_loop.kp_speed_share` existed: read as all ones, the gain the file
+    // was made with, not the new default's third at low speed.
+    let old: String = default_toml()
+        .lines()
+        .filter(|l| !l.starts_with("kp_speed_share"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let cal: Calibration = match toml::from_str(&old) {
+        Ok(c) => c,
+        Err(e) => panic!("{e}"),
+    };
+    assert_eq!(cal.vehicle_loop.kp_speed_share, [1.0; 8]);
+    assert_eq!(
+        steerfeel_core::vehicle_loop::proportional_gain(&cal.vehicle_loop, 5.0),
+        cal.vehicle_loop.kp
+    );
+    assert_ne!(Calibration::default().vehicle_loop.kp_speed_share, [1.0; 8]);
+}

@@ -195,31 +195,39 @@ fn with_the_pid_tracker_the_nominal_loop_has_6_db_and_45_deg_in_every_condition(
     assert_all_meet_the_bar(nominal_rows().iter().filter(|r| r.tracker == Tracker::Pid));
 }
 
+/// The steering robot's loop at 20 km/h on `plant`, normal style, PID, with the nominal
+/// calibration changed by `tweak` (the controller always calibrated for the nominal plant).
+fn robot_at_20_kph(
+    plant: &PlantConfig,
+    tweak: impl Fn(&mut steerfeel_core::Calibration),
+) -> steerfeel_sim::loop_margins::StabilityMargins {
+    let nominal = nominal();
+    let mut cal = steerfeel_core::Calibration::for_vehicle(
+        &steerfeel_sim::controller::personalized::core_vehicle_parameters(&nominal),
+    );
+    tweak(&mut cal);
+    let spec = LoopMarginSpec::standard(
+        plant.clone(),
+        HandCondition::Robot,
+        StyleParams::typical(Style::Normal),
+        20.0 / 3.6,
+    );
+    measure_loop_margins(&spec, &mut || {
+        Tracker::Pid
+            .controller_with(&cal, &nominal, Style::Normal)
+            .expect("valid calibration")
+    })
+    .expect("measures")
+    .margins
+}
+
 #[test]
 fn table2_d_at_20_kph_is_why_the_default_differs_there() {
     // With Table 2's D at 20 km/h (0.23 s, P 8.52) the steering robot's stiff hold and the
     // virtual wheel form a mode near 2 Hz that the loop closes with too little margin; the
     // default's 1.0 s gives it the phase (docs/loop-margins.md, the D sweep).
     let plant = nominal();
-    let measure_with = |kd_s: f64| {
-        let mut cal = steerfeel_core::Calibration::for_vehicle(
-            &steerfeel_sim::controller::personalized::core_vehicle_parameters(&plant),
-        );
-        cal.position_loop.kd_s[1] = kd_s;
-        let spec = LoopMarginSpec::standard(
-            plant.clone(),
-            HandCondition::Robot,
-            StyleParams::typical(Style::Normal),
-            20.0 / 3.6,
-        );
-        measure_loop_margins(&spec, &mut || {
-            Tracker::Pid
-                .controller_with(&cal, &plant, Style::Normal)
-                .expect("valid calibration")
-        })
-        .expect("measures")
-        .margins
-    };
+    let measure_with = |kd_s: f64| robot_at_20_kph(&plant, |cal| cal.position_loop.kd_s[1] = kd_s);
     let table2 = measure_with(steerfeel_core::calibration::TABLE2_KD_S[1]);
     let default = measure_with(steerfeel_core::calibration::DEFAULT_KD_S[1]);
     assert!(
@@ -252,12 +260,46 @@ fn every_loop_stays_bounded_under_the_injection() {
     }
 }
 
-// Bar missed (issue 10, items 2 and 5), measured on 2026-12-22 (docs/loop-margins.md): the PID
-// tracker meets it nominally (test above) and in 115 of 120 varied conditions (all five misses at
-// 20 km/h: column_friction=1.5 firm 1.8 dB, relaxation_length=1.5 robot 0.2 dB / 1 deg); MPC has
-// phase margins of 11-26 deg hands off and 35-52 deg hands on. Not loosened.
 #[test]
-#[ignore = "issue 10 bar missed: PID 5 of 120 varied conditions at 20 km/h (relaxation_length=1.5 robot 0.2 dB); MPC PM 11-52 deg (docs/loop-margins.md)"]
+fn with_the_pid_tracker_every_varied_loop_has_6_db_and_45_deg_too() {
+    // Issue 10 item 5 for the PID tracker: the six plant variations, the controller on its
+    // nominal calibration, every hand condition, 0-140 km/h (120 conditions). Until the vehicle
+    // loop's gain was scheduled (a third of it up to 20 km/h) five of them missed at 20 km/h, the
+    // longer tire lag and the column's friction closing through the robot's hold mode (next test).
+    let jobs: Vec<_> = steerfeel_sim::plant_variation::ROBUSTNESS_SET
+        .iter()
+        .map(|v| (Tracker::Pid, Style::Normal, v.parse().unwrap()))
+        .collect();
+    assert_all_meet_the_bar(measure(jobs, &SPEEDS_KPH).iter());
+}
+
+#[test]
+fn the_vehicle_loops_full_gain_at_20_kph_is_why_it_is_scheduled() {
+    // With `vehicle_loop.kp` 1.5 at 20 km/h (no schedule) the robot's hold mode under a 1.5x
+    // relaxation length has 0.2 dB / 1 deg (docs/loop-margins.md); the default's 0.5 meets the bar.
+    let plant = "relaxation_length=1.5"
+        .parse::<PlantVariation>()
+        .unwrap()
+        .apply(&nominal());
+    let measure_with =
+        |share: f64| robot_at_20_kph(&plant, |cal| cal.vehicle_loop.kp_speed_share[1] = share);
+    let full = measure_with(1.0);
+    let default = measure_with(steerfeel_core::vehicle_loop::DEFAULT_KP_SPEED_SHARE[1]);
+    assert!(
+        !full.meets(MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG),
+        "full gain: {full:?}"
+    );
+    assert!(
+        default.meets(MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG),
+        "default share: {default:?}"
+    );
+}
+
+// Bar missed (issue 10, items 2 and 5), measured on 2026-12-22 (docs/loop-margins.md): the PID
+// tracker meets it nominally and under every variation (tests above); the MPC has phase margins
+// of 11-26 deg hands off and 35-52 deg hands on (157 conditions under the bar). Not loosened.
+#[test]
+#[ignore = "issue 10 bar missed: MPC PM 11-52 deg, 157 conditions (docs/loop-margins.md)"]
 fn the_loop_has_6_db_and_45_deg_in_every_condition_nominal_and_varied() {
     let mut jobs = Vec::new();
     for tracker in [Tracker::Pid, Tracker::Mpc] {
