@@ -13,6 +13,7 @@ fn input(target: f64, previous: f64) -> MpcInput {
         steering_wheel_angle_rad: 0.10,
         steering_wheel_rate_radps: 0.05,
         torsion_bar_torque_nm: 1.2,
+        held_torsion_bar_torque_nm: None,
         speed_mps: 20.0,
         previous_assist_torque_nm: previous,
         fallback_assist_torque_nm: previous,

@@ -69,13 +69,17 @@ impl PositionTracker for MpcPositionTracker {
         let pid = self.pid.track(input);
         // The core's reference is for the column angle (it feeds back theta - T_tb/k_tb) and the
         // MPC tracks the column with the torsion-bar torque held, so the reference goes in as it
-        // is, with its shaped rate as the preview.
+        // is, with its shaped rate as the preview. The torque held is what the core cancels, its
+        // low-passed estimate of what the driver supplies: the measured one would close the loop
+        // through the steering wheel's mode on the torsion bar (hands off, phase margins of
+        // 11-26 deg; docs/loop-margins.md).
         let out = self.mpc.step(&MpcInput {
             target_angle_rad: input.reference_rad,
             target_rate_radps: input.reference_rate_radps,
             steering_wheel_angle_rad: input.steering_wheel_angle_rad,
             steering_wheel_rate_radps: input.steering_wheel_rate_radps,
             torsion_bar_torque_nm: input.torsion_bar_torque_nm,
+            held_torsion_bar_torque_nm: Some(input.cancellation_torque_nm),
             speed_mps: input.speed_mps,
             previous_assist_torque_nm: input.last_assist_nm,
             fallback_assist_torque_nm: input.assist_command_nm(pid.nominal_position_rad),

@@ -64,6 +64,13 @@ pub struct MpcInput {
     pub steering_wheel_rate_radps: f64,
     /// Measured torsion-bar torque (Nm), positive when the driver turns left.
     pub torsion_bar_torque_nm: f64,
+    /// The torsion-bar torque the column prediction holds over the horizon
+    /// ([`Prediction::ColumnHeldTorsionBar`]; unused with [`Prediction::SteeringWheel`]), Nm;
+    /// `None` holds the measured one. The observer reads the measured torque either way. Behind
+    /// the core's seam this is the core's cancellation estimate, the measured torque low-passed
+    /// ([`crate::MpcPositionTracker`]): held at the measured value, the steering wheel's mode on the
+    /// torsion bar (about 9.5 Hz hands off) passes straight into the move.
+    pub held_torsion_bar_torque_nm: Option<f64>,
     /// Vehicle speed (m/s).
     pub speed_mps: f64,
     /// Assist torque command applied in the previous control period (Nm).
@@ -276,6 +283,7 @@ impl MpcTracker {
             input.steering_wheel_angle_rad,
             input.steering_wheel_rate_radps,
             input.torsion_bar_torque_nm,
+            input.held_torsion_bar_torque_nm.unwrap_or(0.0),
             input.speed_mps,
             previous,
         ]
@@ -318,15 +326,20 @@ impl MpcTracker {
             ),
             // The column model's second disturbance is the held torsion-bar torque plus the
             // estimated column torque.
-            Prediction::ColumnHeldTorsionBar => (
-                input.torsion_bar_torque_nm + estimate[5] + excess_nm,
-                self.model.steady_state_column_assist_nm(
-                    bin.speed_mps,
-                    input.target_angle_rad,
-                    input.torsion_bar_torque_nm,
-                    estimate[5] + excess_nm,
-                ),
-            ),
+            Prediction::ColumnHeldTorsionBar => {
+                let held = input
+                    .held_torsion_bar_torque_nm
+                    .unwrap_or(input.torsion_bar_torque_nm);
+                (
+                    held + estimate[5] + excess_nm,
+                    self.model.steady_state_column_assist_nm(
+                        bin.speed_mps,
+                        input.target_angle_rad,
+                        held,
+                        estimate[5] + excess_nm,
+                    ),
+                )
+            }
         };
         let terms = StepTerms {
             model_speed_mps: bin.speed_mps,

@@ -63,6 +63,7 @@ fn input() -> MpcInput {
         target_angle_rad: 0.2,
         steering_wheel_angle_rad: 0.1,
         torsion_bar_torque_nm: 1.0,
+        held_torsion_bar_torque_nm: None,
         speed_mps: 20.0,
         previous_assist_torque_nm: 3.0,
         fallback_assist_torque_nm: 3.5,

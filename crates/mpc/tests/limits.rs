@@ -48,6 +48,7 @@ proptest! {
                 steering_wheel_angle_rad: angle,
                 steering_wheel_rate_radps: wheel_rate,
                 torsion_bar_torque_nm: torsion,
+                held_torsion_bar_torque_nm: None,
                 speed_mps: speed,
                 previous_assist_torque_nm: previous,
                 fallback_assist_torque_nm: fallback,

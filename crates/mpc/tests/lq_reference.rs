@@ -130,6 +130,7 @@ fn unconstrained_moves_match_the_riccati_recursion() {
                 steering_wheel_angle_rad: angle,
                 steering_wheel_rate_radps: rate,
                 torsion_bar_torque_nm: torsion,
+                held_torsion_bar_torque_nm: None,
                 speed_mps: speed,
                 previous_assist_torque_nm: previous,
                 fallback_assist_torque_nm: f64::NAN,

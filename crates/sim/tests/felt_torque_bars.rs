@@ -202,14 +202,14 @@ fn lane_change_effort_is_ordered_by_style_on_every_road() {
 
 // Bar missed (issue 10, "Effort"): the normal style's lane-change peak is 1.47 / 1.46 / 1.51x the
 // baseline's with the PID tracker (dry / wet / snow: 8.52 / 8.35 / 8.53 Nm against 5.81 / 5.70 /
-// 5.64 Nm; 2026-12-22, 1.48 / 1.52 / 1.54x before the 20 ms filter on the cancelled torque) and 1.34 / 1.39 / 1.35x with the MPC (7.81 / 7.92 / 7.63 Nm); on snow 1.70x and 1.78x
+// 5.64 Nm; 2026-12-22, 1.48 / 1.52 / 1.54x before the 20 ms filter on the cancelled torque) and 1.38 / 1.40 / 1.42x with the MPC (8.01 / 8.00 / 8.00 Nm; 1.34 / 1.39 / 1.35x before its angle weight went from 3e4 to 1e3, docs/loop-margins.md); on snow 1.70x and 1.78x
 // before the handover engaged at a grip factor of 0.15 (2026-12-22; 0.05 before). On dry the peaks are
 // transients, not the map: the turn-in from a held straight, where return-to-center still holds
 // the reference while it hands over (8.6 Nm at 0.03 m/s^2), and the virtual wheel's lag behind the
 // map at the quick steering of each lane (crates/core/README.md, "Lane-change effort"). Not
 // loosened.
 #[test]
-#[ignore = "issue 10 bar missed: the normal style's lane-change peak is 1.34-1.51x the baseline's (bar 1.3x)"]
+#[ignore = "issue 10 bar missed: the normal style's lane-change peak is 1.38-1.51x the baseline's (bar 1.3x)"]
 fn lane_change_effort_of_the_normal_style_is_near_the_baseline_on_every_road() {
     let mut failures = Vec::new();
     for tracker in Tracker::ALL {

@@ -295,18 +295,23 @@ fn the_vehicle_loops_full_gain_at_20_kph_is_why_it_is_scheduled() {
     );
 }
 
-// Bar missed (issue 10, items 2 and 5), measured on 2026-12-22 (docs/loop-margins.md): the PID
-// tracker meets it nominally and under every variation (tests above); the MPC has phase margins
-// of 11-26 deg hands off and 35-52 deg hands on (157 conditions under the bar). Not loosened.
 #[test]
-#[ignore = "issue 10 bar missed: MPC PM 11-52 deg, 157 conditions (docs/loop-margins.md)"]
-fn the_loop_has_6_db_and_45_deg_in_every_condition_nominal_and_varied() {
-    let mut jobs = Vec::new();
-    for tracker in [Tracker::Pid, Tracker::Mpc] {
-        for v in steerfeel_sim::plant_variation::ROBUSTNESS_SET {
-            jobs.push((tracker, Style::Normal, v.parse().unwrap()));
-        }
-    }
+fn with_the_mpc_tracker_the_loop_has_6_db_and_45_deg_nominal_and_varied() {
+    // The same bar for the MPC tracker: every style nominally, the normal style under the six
+    // variations. It rests on two choices behind the core's seam (docs/loop-margins.md, "The
+    // MPC's margins"): the column prediction holds the core's low-passed cancellation torque, not
+    // the measured torsion-bar torque (hands off, phase margins were 11-26 deg at the steering
+    // wheel's mode), and a lighter angle weight (with the crate's 3e4 the hand-on loops crossed
+    // over near 15 Hz with 35-46 deg).
+    let jobs: Vec<_> = steerfeel_sim::plant_variation::ROBUSTNESS_SET
+        .iter()
+        .map(|v| (Tracker::Mpc, Style::Normal, v.parse().unwrap()))
+        .collect();
     let varied = measure(jobs, &SPEEDS_KPH);
-    assert_all_meet_the_bar(nominal_rows().iter().chain(&varied));
+    assert_all_meet_the_bar(
+        nominal_rows()
+            .iter()
+            .filter(|r| r.tracker == Tracker::Mpc)
+            .chain(&varied),
+    );
 }

@@ -120,6 +120,7 @@ pub fn run(
             steering_wheel_angle_rad: plant.x[0],
             steering_wheel_rate_radps: plant.x[1],
             torsion_bar_torque_nm: plant.torsion_bar_torque(),
+            held_torsion_bar_torque_nm: None,
             speed_mps: plant.speed_mps,
             previous_assist_torque_nm: previous,
             fallback_assist_torque_nm: fallback,

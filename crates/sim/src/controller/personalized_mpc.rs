@@ -7,8 +7,11 @@
 //!
 //! How the MPC sees the plant ([`PersonalizedMpcController::for_plant`]):
 //! - it tracks the column angle, the same collocated variable the core's PID feeds back
-//!   (`theta - T_tb/k_tb`), and predicts the column with the measured torsion-bar torque held over
-//!   the horizon ([`Prediction::ColumnHeldTorsionBar`]). Predicting the whole column with a free
+//!   (`theta - T_tb/k_tb`), and predicts the column with the torsion-bar torque held over the
+//!   horizon ([`Prediction::ColumnHeldTorsionBar`]): the core's low-passed cancellation estimate,
+//!   not the measured torque, which would feed the steering wheel's mode on the torsion bar back
+//!   (its observer still reads the measured torque), and with a lighter angle weight than the
+//!   crate's default ([`COLUMN_ANGLE_ERROR_WEIGHT_PER_RAD2`]). Predicting the whole column with a free
 //!   steering wheel under a held hand torque is wrong whenever something holds the wheel: against
 //!   the steering robot (a 1000 Nm/rad servo) or a stiff arm the column meets the torsion bar's
 //!   143 Nm/rad on top of the road's ~28 Nm/rad at 100 km/h, six times what such a model predicts;
@@ -32,6 +35,15 @@ use steerfeel_mpc::{
     MpcConfig, MpcError, MpcOutput, MpcPositionTracker, MpcTracker, Prediction, QpPolicy,
     SteeringModel,
 };
+
+/// The MPC's weight on the column angle's error behind the core's seam, per 5 ms of horizon
+/// (1/rad^2), against `MpcConfig::default()`'s 3e4 (its tuning on the bare linear plant). In the
+/// closed loop with a hand or the steering robot on the wheel that tuning crossed over near 15 Hz
+/// with 35-46 deg of phase margin; 1e3 is the largest of those measured (3e4, 1e4, 3e3, 2e3, 1e3)
+/// that keeps 6 dB / 45 deg in every condition, every style, nominal and varied
+/// (docs/loop-margins.md, "The MPC's margins"). The reference it tracks is already shaped by the
+/// core, and the feel bars hold with it (`felt_torque_bars`, `mpc_closed_loop`).
+pub const COLUMN_ANGLE_ERROR_WEIGHT_PER_RAD2: f64 = 1.0e3;
 
 /// Why the MPC-tracked controller could not be built.
 #[derive(Debug, thiserror::Error)]
@@ -117,6 +129,7 @@ impl PersonalizedMpcController {
         let config = MpcConfig {
             prediction: Prediction::ColumnHeldTorsionBar,
             qp_policy: QpPolicy::WhenConstrained,
+            angle_error_weight_per_rad2: COLUMN_ANGLE_ERROR_WEIGHT_PER_RAD2,
             ..MpcConfig::default()
         };
         Self::new(calibration, config, plant, style)
