@@ -12,8 +12,8 @@
 use crate::error::CalibrationError;
 use crate::filters::FilteredDerivative;
 use crate::schedule::{ANGLE_POINTS, SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
-use crate::table::interp2;
 use crate::table::smoothstep;
+use crate::table::Located2;
 use crate::validate::{check_fields, Fields};
 
 /// Simulated hysteresis (paper eqs. 4-6), tables over speed (rows) x |steering-wheel angle| (cols).
@@ -128,12 +128,12 @@ pub fn update(
 ) -> HysteresisTorques {
     let v = libm::fabs(speed_mps);
     let a = libm::fabs(angle_rad);
-    let sb = &cal.speed_breakpoints_mps;
-    let ab = &cal.angle_breakpoints_rad;
-    let t_f0 = interp2(sb, ab, &cal.friction_nm, v, a);
-    let beta = interp2(sb, ab, &cal.friction_relaxation_rad, v, a);
-    let k_d = interp2(sb, ab, &cal.damping_nm_s_per_rad, v, a);
-    let k_i = interp2(sb, ab, &cal.inertia_kg_m2, v, a);
+    // One search per axis for the four tables on the same breakpoints.
+    let at = Located2::new(&cal.speed_breakpoints_mps, &cal.angle_breakpoints_rad, v, a);
+    let t_f0 = at.interp(&cal.friction_nm);
+    let beta = at.interp(&cal.friction_relaxation_rad);
+    let k_d = at.interp(&cal.damping_nm_s_per_rad);
+    let k_i = at.interp(&cal.inertia_kg_m2);
 
     if rate_radps != 0.0 {
         let envelope = libm::copysign(t_f0, rate_radps);

@@ -78,24 +78,48 @@ pub fn interp2<const R: usize, const C: usize>(
     row: f64,
     col: f64,
 ) -> f64 {
-    if R == 0 || C == 0 {
-        return 0.0;
+    Located2::new(row_breakpoints, col_breakpoints, row, col).interp(values)
+}
+
+/// A point located once in a row and a column breakpoint table, to interpolate several bilinear
+/// tables that share those breakpoints with one search per axis (the hysteresis model's four
+/// speed x angle tables).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Located2<const R: usize, const C: usize> {
+    row: (usize, f64),
+    col: (usize, f64),
+}
+
+impl<const R: usize, const C: usize> Located2<R, C> {
+    /// Locates `(row, col)` in the breakpoints (clamped at the edges, as [`interp2`]).
+    pub fn new(row_breakpoints: &[f64; R], col_breakpoints: &[f64; C], row: f64, col: f64) -> Self {
+        Self {
+            row: if R > 1 {
+                locate(row_breakpoints, row)
+            } else {
+                (0, 0.0)
+            },
+            col: if C > 1 {
+                locate(col_breakpoints, col)
+            } else {
+                (0, 0.0)
+            },
+        }
     }
-    let (i, ti) = if R > 1 {
-        locate(row_breakpoints, row)
-    } else {
-        (0, 0.0)
-    };
-    let (j, tj) = if C > 1 {
-        locate(col_breakpoints, col)
-    } else {
-        (0, 0.0)
-    };
-    let i1 = if R > 1 { i + 1 } else { i };
-    let j1 = if C > 1 { j + 1 } else { j };
-    let a = values[i][j] + tj * (values[i][j1] - values[i][j]);
-    let b = values[i1][j] + tj * (values[i1][j1] - values[i1][j]);
-    a + ti * (b - a)
+
+    /// `interp2(row_breakpoints, col_breakpoints, values, row, col)` for the breakpoints and
+    /// point this was located with.
+    pub fn interp(&self, values: &[[f64; C]; R]) -> f64 {
+        if R == 0 || C == 0 {
+            return 0.0;
+        }
+        let ((i, ti), (j, tj)) = (self.row, self.col);
+        let i1 = if R > 1 { i + 1 } else { i };
+        let j1 = if C > 1 { j + 1 } else { j };
+        let a = values[i][j] + tj * (values[i][j1] - values[i][j]);
+        let b = values[i1][j] + tj * (values[i1][j1] - values[i1][j]);
+        a + ti * (b - a)
+    }
 }
 
 /// True when `breakpoints` are all finite and strictly increasing.
@@ -162,6 +186,32 @@ mod tests {
         let got = interp2(&r, &c, &v, 1.0, 0.25);
         assert!((got - 1.25).abs() < 1e-12);
         assert_eq!(interp2(&r, &c, &v, 9.0, 9.0), 3.0);
+    }
+
+    #[test]
+    fn one_located_point_serves_several_tables_on_the_same_grid() {
+        // 3 x 4 grid, points inside, on breakpoints, outside and NaN: each table's value is the
+        // bilinear formula, checked against the plane it was made from.
+        let r = [0.0, 10.0, 30.0];
+        let c = [0.0, 0.5, 1.5, 6.0];
+        let plane = |k: f64| -> [[f64; 4]; 3] {
+            core::array::from_fn(|i| core::array::from_fn(|j| k * r[i] + c[j] - 2.0))
+        };
+        let (p1, p2) = (plane(0.1), plane(-3.0));
+        for (row, col) in [
+            (5.0, 1.0),
+            (10.0, 0.5),
+            (45.0, 7.0),
+            (-1.0, -1.0),
+            (20.0, 3.0),
+        ] {
+            let at = Located2::new(&r, &c, row, col);
+            let (rr, cc) = (row.clamp(0.0, 30.0), col.clamp(0.0, 6.0));
+            assert!((at.interp(&p1) - (0.1 * rr + cc - 2.0)).abs() < 1e-12);
+            assert!((at.interp(&p2) - (-3.0 * rr + cc - 2.0)).abs() < 1e-12);
+        }
+        let nan = Located2::new(&r, &c, f64::NAN, f64::NAN);
+        assert_eq!(nan.interp(&p1), p1[0][0]);
     }
 
     #[test]
