@@ -260,17 +260,23 @@ fn every_loop_stays_bounded_under_the_injection() {
     }
 }
 
+/// `tracker`'s rows, normal style, under each of the robustness set's plant variations, every
+/// hand condition and speed (the controller on its nominal calibration).
+fn varied_rows(tracker: Tracker) -> Vec<Row> {
+    let jobs = steerfeel_sim::plant_variation::ROBUSTNESS_SET
+        .iter()
+        .map(|v| (tracker, Style::Normal, v.parse().unwrap()))
+        .collect();
+    measure(jobs, &SPEEDS_KPH)
+}
+
 #[test]
 fn with_the_pid_tracker_every_varied_loop_has_6_db_and_45_deg_too() {
     // Issue 10 item 5 for the PID tracker: the six plant variations, the controller on its
     // nominal calibration, every hand condition, 0-140 km/h (120 conditions). Until the vehicle
     // loop's gain was scheduled (a third of it up to 20 km/h) five of them missed at 20 km/h, the
     // longer tire lag and the column's friction closing through the robot's hold mode (next test).
-    let jobs: Vec<_> = steerfeel_sim::plant_variation::ROBUSTNESS_SET
-        .iter()
-        .map(|v| (Tracker::Pid, Style::Normal, v.parse().unwrap()))
-        .collect();
-    assert_all_meet_the_bar(measure(jobs, &SPEEDS_KPH).iter());
+    assert_all_meet_the_bar(varied_rows(Tracker::Pid).iter());
 }
 
 #[test]
@@ -303,11 +309,7 @@ fn with_the_mpc_tracker_the_loop_has_6_db_and_45_deg_nominal_and_varied() {
     // the measured torsion-bar torque (hands off, phase margins were 11-26 deg at the steering
     // wheel's mode), and a lighter angle weight (with the crate's 3e4 the hand-on loops crossed
     // over near 15 Hz with 35-46 deg).
-    let jobs: Vec<_> = steerfeel_sim::plant_variation::ROBUSTNESS_SET
-        .iter()
-        .map(|v| (Tracker::Mpc, Style::Normal, v.parse().unwrap()))
-        .collect();
-    let varied = measure(jobs, &SPEEDS_KPH);
+    let varied = varied_rows(Tracker::Mpc);
     assert_all_meet_the_bar(
         nominal_rows()
             .iter()
