@@ -248,7 +248,12 @@ fn step_core<T: PositionTracker>(
         + cal.vehicle.steering_wheel_damping_nm_s_per_rad * input.steering_wheel_rate_radps;
     let intended = hand - hyst.total_nm();
     state.blend.advance(input.style, config.blend_rate_per_step);
-    let map_target = state.blend.target_intensity(&cal.feel, intended, v);
+    // The maps at this speed: the target for the intended torque, and the gradients the virtual
+    // wheel renders (at 0 g and at the intensity it has reached).
+    let feel = state
+        .blend
+        .evaluate(&cal.feel, intended, v, state.target_intensity_mps2);
+    let map_target = feel.target_mps2;
     // One blend of angle and lateral acceleration, for the estimate the loop closes on and for
     // the measurement the grip check reads.
     let blend = IntensityBlend::new(&cal.vehicle, &cal.intensity, theta, v);
@@ -265,7 +270,17 @@ fn step_core<T: PositionTracker>(
     // A wheel let go (as return-to-center saw it last step) has no hand to damp against across
     // the bar: there the transient damping acts alone.
     let let_go = state.rtc.let_go;
-    let target_intensity = virtual_wheel(config, state, map_target, twist_rate, let_go, v);
+    // The inverse chassis map's gain at this speed, for the virtual wheel and the vehicle loop.
+    let angle_per_intensity = vehicle_loop::angle_per_intensity(&cal.vehicle_loop, v);
+    let target_intensity = virtual_wheel(
+        config,
+        state,
+        &feel,
+        angle_per_intensity,
+        twist_rate,
+        let_go,
+        v,
+    );
     // The grip-limit handover's weight as the last step left it (this step's is decided below,
     // from this step's grip factor). Fully handed over to the conventional assist, the
     // personalized law's states track the car, not what the map asked of a saturated tire
@@ -292,6 +307,7 @@ fn step_core<T: PositionTracker>(
             measured_mps2: blend.of(input.lateral_accel_mps2),
             steering_wheel_angle_rad: theta,
             speed_mps: v,
+            angle_per_intensity_rad_per_mps2: angle_per_intensity,
             freeze_integrator: state.rtc.activation > 0.0
                 || state.last_limited != LimitDirection::None
                 || handed_over > 0.0,
@@ -478,7 +494,10 @@ fn step_core<T: PositionTracker>(
 /// `virtual_transient_corner_radps`. Seen from the driver, the wheel is then a mass-spring with
 /// inertia J_v (on top of the simulated hysteresis); since the position loop tracks much faster than
 /// this, the driver's arm inertia, when smaller than J_v, cannot destabilize the torque-to-angle
-/// loop. Where `feel.virtual_twist_share` is above 0 (an option, off by default), that share of
+/// loop. Where the map softens (`softening_per_mps2`), so does the spring, by the map's own
+/// gradient at the intensity reached over its gradient at 0 g, while the inertia and the damping
+/// stay those at 0 g: a mass and damper on a softening spring (crates/core/README.md, "Feel
+/// presets"). Where `feel.virtual_twist_share` is above 0 (an option, off by default), that share of
 /// the transient damping acts instead across the torsion bar, on its twist rate
 /// `twist_rate_radps` (crates/core/README.md, "Damping across the torsion bar"), except on a
 /// wheel let go (`let_go`). Semi-implicit Euler, exact enough at frequencies far below 1/dt.
@@ -486,15 +505,17 @@ fn step_core<T: PositionTracker>(
 fn virtual_wheel(
     config: &ControllerConfig,
     state: &mut CoreState,
-    map_target: f64,
+    feel: &crate::feel_map::BlendedFeel,
+    angle_per_intensity: f64,
     twist_rate_radps: f64,
     let_go: bool,
     v: f64,
 ) -> f64 {
     let cal = config.calibration();
     let dt = config.dt_s();
-    let gradient = state.blend.gradient(&cal.feel, v);
-    let compliance = crate::vehicle_loop::angle_per_intensity(&cal.vehicle_loop, v) / gradient;
+    let map_target = feel.target_mps2;
+    let gradient = feel.gradient_nm_per_mps2;
+    let compliance = angle_per_intensity / gradient;
     // min then max, not clamp: never a panic (the calibration's check keeps min <= max).
     let wn = (1.0 / libm::sqrt(cal.feel.virtual_inertia_kg_m2 * compliance))
         .min(cal.feel.virtual_max_frequency_radps)
@@ -503,6 +524,9 @@ fn virtual_wheel(
             &cal.feel.virtual_min_frequency_radps,
             libm::fabs(v),
         ));
+    // The spring at the intensity reached (the map's local gradient); inertia and damping as at
+    // 0 g.
+    let spring = wn * wn * feel.local_gradient_nm_per_mps2 / gradient;
     let zeta = cal.feel.virtual_damping_ratio;
     // Transient damping: extra damping on the high-passed rate. It damps the mode the virtual
     // inertia forms with a stiff hand (or a steering robot) on the torsion bar, at a few Hz, and
@@ -526,11 +550,11 @@ fn virtual_wheel(
     let twist = if across > 0.0 {
         across * cal.feel.virtual_twist_damping_nm_s_per_rad / cal.feel.virtual_inertia_kg_m2
             * twist_rate_radps
-            / crate::vehicle_loop::angle_per_intensity(&cal.vehicle_loop, v)
+            / angle_per_intensity
     } else {
         0.0
     };
-    let accel = wn * wn * (map_target - state.target_intensity_mps2) + twist
+    let accel = spring * (map_target - state.target_intensity_mps2) + twist
         - 2.0 * zeta * wn * state.target_intensity_rate
         - (1.0 - across) * cal.feel.virtual_transient_damping_nm_s_per_rad
             / cal.feel.virtual_inertia_kg_m2

@@ -1,11 +1,21 @@
 //! Feel maps (paper §3.1, Fig. 5): intended torque to target steering motion intensity, one map per
 //! style, tabulated over speed, and the time blend between styles.
 //!
-//! A map is `a = sign(T) a_sat tanh(max(|T| - T_db, 0) / (G a_sat))`: zero inside the deadband
-//! `T_db`, then a torque gradient `G` (Nm per m/s^2) at 0 g, saturating smoothly at `a_sat`. It is
-//! continuous and odd, so no torque change ever produces a step in the target. The inverse
-//! `T = T_db + G a_sat atanh(a / a_sat)` is what a driver feels in steady state (plus the simulated
-//! hysteresis), see [`torque_for_intensity`].
+//! A map is
+//!
+//! ```text
+//! x = max(|T| - T_db, 0) / G
+//! u = sinh(s x) / s            (u = x where s = 0)
+//! a = sign(T) a_sat tanh(u / a_sat)
+//! ```
+//!
+//! zero inside the deadband `T_db`, then a torque gradient `G` (Nm per m/s^2) at 0 g that softens
+//! with intensity, `dT/da = G / sqrt(1 + (s a)^2)` before the saturation, the way a car's
+//! conventional assist builds its torque up (the softening `s`, crates/core/README.md, "Feel
+//! presets"), saturating smoothly at `a_sat`. It is continuous and odd, so no torque change ever
+//! produces a step in the target. The inverse
+//! `T = T_db + G asinh(s a_sat atanh(a / a_sat)) / s` is what a driver feels in steady state (plus
+//! the simulated hysteresis), see [`torque_for_intensity`].
 //!
 //! Style changes never switch maps in one step: [`StyleBlend`] moves a weight vector over the three
 //! styles toward the requested one at `1 / blend_time_s` per second, and the target is the weighted
@@ -18,8 +28,8 @@ use crate::table::Located;
 use crate::validate::{check_fields, Fields};
 use crate::Style;
 
-/// One style's feel map: intended torque to target intensity, over [`FeelCalibration`]'s speeds.
-/// `a = sign(T) a_sat tanh(max(|T| - deadband, 0) / (gradient a_sat))`.
+/// One style's feel map: intended torque to target intensity, over [`FeelCalibration`]'s speeds
+/// (the form is in [`crate::feel_map`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
@@ -30,6 +40,11 @@ pub struct FeelMapCalibration {
     pub gradient_nm_per_mps2: [f64; SCHEDULE_POINTS],
     /// Intensity the map saturates at, m/s^2.
     pub saturation_mps2: [f64; SCHEDULE_POINTS],
+    /// How the torque gradient softens with intensity, per m/s^2: `dT/da = G / sqrt(1 + (s a)^2)`
+    /// (before the saturation). 0 is a gradient that stays `G`; a calibration without the field
+    /// has 0 everywhere.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub softening_per_mps2: [f64; SCHEDULE_POINTS],
 }
 
 /// The three feel maps and how style changes blend.
@@ -71,6 +86,7 @@ pub struct FeelCalibration {
     pub virtual_transient_damping_nm_s_per_rad: f64,
     /// Corner of that high-pass, rad/s.
     pub virtual_transient_corner_radps: f64,
+
     /// Damping across the torsion bar, Nm s/rad: the virtual wheel is driven by the intended
     /// torque plus this times the bar's measured twist rate (steering-wheel rate minus column
     /// rate). A damper in parallel with the torsion bar: it damps the mode the virtual inertia
@@ -93,6 +109,20 @@ pub struct FeelCalibration {
     pub virtual_twist_share: [f64; SCHEDULE_POINTS],
 }
 
+/// The softening of every preset over Table 2's speeds (0, 20, ..., 140 km/h), per m/s^2: that of
+/// the simulator's conventional assist (its baseline column EPS), fitted to its torsion-bar torque
+/// against lateral acceleration in a quasi-static sine steer at each speed from 40 km/h
+/// (crates/core/README.md, "Feel presets"; `steerfeel-sim` test `feel_map_shape`). None at 0-20
+/// km/h, where the intensity is the angle's kinematic equivalent rather than a lateral
+/// acceleration, so a preset keeps its gradient there.
+pub const CAR_SOFTENING_PER_MPS2: [f64; SCHEDULE_POINTS] =
+    [0.0, 0.0, 1.0, 0.53, 0.44, 0.35, 0.35, 0.35];
+
+/// Beyond this `s x` the map is saturated to machine precision (`sinh(s x) / s` past
+/// `a_sat atanh(1 - 1e-16)` for any softening and saturation a calibration allows), so the
+/// `sinh` is never evaluated where it could overflow.
+const SOFTENING_ARGUMENT_MAX: f64 = 40.0;
+
 impl FeelMapCalibration {
     /// Speed-scheduled map from three numbers: deadband, the gradient at speed, and a factor for
     /// the low-speed gradient. The gradient ramps from `low_speed_factor * gradient` at 0-20 km/h
@@ -109,20 +139,28 @@ impl FeelMapCalibration {
             deadband_nm: [deadband_nm; SCHEDULE_POINTS],
             gradient_nm_per_mps2: gradient,
             saturation_mps2: [10.0; SCHEDULE_POINTS],
+            softening_per_mps2: CAR_SOFTENING_PER_MPS2,
         }
     }
 
-    /// Aggressive preset: 27 Nm/g at 0 g (80 km/h and up), no deadband. See the README.
+    /// Aggressive preset: 27 Nm/g at 0 g (80 km/h and up), no deadband, and a gradient that does
+    /// not soften (a linear build-up; with the car's softening the aggressive driver's lane change
+    /// on softer tires ran away, see the README).
     pub fn aggressive() -> Self {
-        Self::scheduled(0.0, 27.0 / GRAVITY_MPS2, 0.6)
+        Self {
+            softening_per_mps2: [0.0; SCHEDULE_POINTS],
+            ..Self::scheduled(0.0, 27.0 / GRAVITY_MPS2, 0.6)
+        }
     }
 
-    /// Normal preset: 19 Nm/g at 0 g (80 km/h and up), no deadband. See the README.
+    /// Normal preset: 19 Nm/g at 0 g (80 km/h and up), no deadband, the car's softening. See the
+    /// README.
     pub fn normal() -> Self {
         Self::scheduled(0.0, 19.0 / GRAVITY_MPS2, 0.6)
     }
 
-    /// Conservative preset: 13 Nm/g at 0 g (80 km/h and up), no deadband. See the README.
+    /// Conservative preset: 13 Nm/g at 0 g (80 km/h and up), no deadband, the car's softening. See
+    /// the README.
     pub fn conservative() -> Self {
         Self::scheduled(0.0, 13.0 / GRAVITY_MPS2, 0.6)
     }
@@ -132,7 +170,7 @@ impl FeelMapCalibration {
     /// Checks every field; the error names the first bad one under `fields`.
     pub fn validate(&self, fields: Fields) -> Result<(), CalibrationError> {
         check_fields!(fields, self,
-            non_negative: deadband_nm;
+            non_negative: deadband_nm, softening_per_mps2;
             positive: gradient_nm_per_mps2, saturation_mps2;
         );
         Ok(())
@@ -206,6 +244,8 @@ pub struct FeelPoint {
     pub gradient_nm_per_mps2: f64,
     /// Saturation, m/s^2.
     pub saturation_mps2: f64,
+    /// Softening of the gradient, per m/s^2.
+    pub softening_per_mps2: f64,
 }
 
 /// Interpolates a style's map at `speed_mps`.
@@ -215,6 +255,7 @@ pub fn feel_point(speeds: &[f64], map: &FeelMapCalibration, speed_mps: f64) -> F
         deadband_nm: at.interp(&map.deadband_nm),
         gradient_nm_per_mps2: at.interp(&map.gradient_nm_per_mps2),
         saturation_mps2: at.interp(&map.saturation_mps2),
+        softening_per_mps2: at.interp(&map.softening_per_mps2),
     }
 }
 
@@ -224,7 +265,21 @@ pub fn intensity_for_torque(p: &FeelPoint, intended_torque_nm: f64) -> f64 {
     if excess <= 0.0 {
         return 0.0;
     }
-    let a = p.saturation_mps2 * libm::tanh(excess / (p.gradient_nm_per_mps2 * p.saturation_mps2));
+    let x = excess / p.gradient_nm_per_mps2;
+    let s = p.softening_per_mps2;
+    let u = if s > 0.0 {
+        let sx = s * x;
+        if sx >= SOFTENING_ARGUMENT_MAX {
+            return libm::copysign(p.saturation_mps2, intended_torque_nm);
+        }
+        // sinh from one exp: its absolute error is a few ulps, so u's is a few ulps over s (a
+        // relative error only where u is within ulps of zero), at under half libm::sinh's cost.
+        let e = libm::exp(sx);
+        0.5 * (e - 1.0 / e) / s
+    } else {
+        x
+    };
+    let a = p.saturation_mps2 * libm::tanh(u / p.saturation_mps2);
     libm::copysign(a, intended_torque_nm)
 }
 
@@ -238,7 +293,10 @@ pub fn torque_for_intensity(p: &FeelPoint, intensity_mps2: f64) -> Option<f64> {
     if r == 0.0 {
         return Some(0.0);
     }
-    let t = p.deadband_nm + p.gradient_nm_per_mps2 * p.saturation_mps2 * libm::atanh(r);
+    let u = p.saturation_mps2 * libm::atanh(r);
+    let s = p.softening_per_mps2;
+    let x = if s > 0.0 { libm::asinh(s * u) / s } else { u };
+    let t = p.deadband_nm + p.gradient_nm_per_mps2 * x;
     Some(libm::copysign(t, intensity_mps2))
 }
 
@@ -249,6 +307,17 @@ pub fn map_of(feel: &FeelCalibration, style: Style) -> &FeelMapCalibration {
         Style::Normal => &feel.normal,
         Style::Conservative => &feel.conservative,
     }
+}
+
+/// The blended maps at one step ([`StyleBlend::evaluate`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BlendedFeel {
+    /// Target intensity for the intended torque, m/s^2.
+    pub target_mps2: f64,
+    /// Torque gradient at 0 g, Nm per m/s^2.
+    pub gradient_nm_per_mps2: f64,
+    /// Torque gradient at the intensity asked about (before the saturation), Nm per m/s^2.
+    pub local_gradient_nm_per_mps2: f64,
 }
 
 /// Weights of the three styles' maps, summing to 1, moving toward the requested style.
@@ -308,6 +377,43 @@ impl StyleBlend {
         g
     }
 
+    /// One step's look at the blended maps at `speed_mps`: the target intensity for
+    /// `intended_torque_nm`, the torque gradient at 0 g and the gradient at `intensity_mps2`
+    /// (before the saturation), each weighted over the styles. The speed is located once and
+    /// each style's map interpolated once.
+    pub fn evaluate(
+        &self,
+        feel: &FeelCalibration,
+        intended_torque_nm: f64,
+        speed_mps: f64,
+        intensity_mps2: f64,
+    ) -> BlendedFeel {
+        let at = Located::new(&feel.speed_breakpoints_mps, libm::fabs(speed_mps));
+        let mut out = BlendedFeel {
+            target_mps2: 0.0,
+            gradient_nm_per_mps2: 0.0,
+            local_gradient_nm_per_mps2: 0.0,
+        };
+        for s in Style::ALL {
+            let w = self.weights[s.index()];
+            if w > 0.0 {
+                let map = map_of(feel, s);
+                let p = FeelPoint {
+                    deadband_nm: at.interp(&map.deadband_nm),
+                    gradient_nm_per_mps2: at.interp(&map.gradient_nm_per_mps2),
+                    saturation_mps2: at.interp(&map.saturation_mps2),
+                    softening_per_mps2: at.interp(&map.softening_per_mps2),
+                };
+                out.target_mps2 += w * intensity_for_torque(&p, intended_torque_nm);
+                out.gradient_nm_per_mps2 += w * p.gradient_nm_per_mps2;
+                let sa = p.softening_per_mps2 * intensity_mps2;
+                out.local_gradient_nm_per_mps2 +=
+                    w * p.gradient_nm_per_mps2 / libm::sqrt(1.0 + sa * sa);
+            }
+        }
+        out
+    }
+
     /// Weighted target intensity over the three maps, m/s^2.
     pub fn target_intensity(
         &self,
@@ -339,6 +445,7 @@ mod tests {
             deadband_nm: 0.3,
             gradient_nm_per_mps2: 1.2,
             saturation_mps2: 10.0,
+            softening_per_mps2: 0.0,
         };
         assert_eq!(intensity_for_torque(&p, 0.29), 0.0);
         // Just outside the deadband the slope is 1/G.
@@ -353,17 +460,69 @@ mod tests {
     }
 
     #[test]
-    fn inverse_round_trips() {
+    fn inverse_round_trips_linear_or_softened() {
+        for softening_per_mps2 in [0.0, 0.78] {
+            let p = FeelPoint {
+                deadband_nm: 0.3,
+                gradient_nm_per_mps2: 1.2,
+                saturation_mps2: 10.0,
+                softening_per_mps2,
+            };
+            for a in [0.01, 0.1, 1.0, 3.0, -5.0, 9.0, 9.5] {
+                let t = torque_for_intensity(&p, a).unwrap();
+                assert!((intensity_for_torque(&p, t) - a).abs() < 1e-9, "{a}");
+            }
+            assert_eq!(torque_for_intensity(&p, 10.0), None);
+        }
+    }
+
+    #[test]
+    fn a_softened_map_has_gradient_g_on_center_and_g_over_root_1_plus_sa_squared_above() {
         let p = FeelPoint {
-            deadband_nm: 0.3,
+            deadband_nm: 0.0,
+            gradient_nm_per_mps2: 1.7,
+            saturation_mps2: 1.0e6,
+            softening_per_mps2: 0.5,
+        };
+        // dT/da by central differences of the inverse, against G / sqrt(1 + (s a)^2) (the
+        // saturation far away, so the sinh alone shapes it).
+        for a in [0.0, 0.5, 2.0, 4.0, 8.0] {
+            let h = 1e-5;
+            let t = |x: f64| torque_for_intensity(&p, x).unwrap();
+            let slope = (t(a + h) - t(a - h)) / (2.0 * h);
+            let want = 1.7 / (1.0 + (0.5 * a) * (0.5 * a)).sqrt();
+            assert!(
+                (slope - want).abs() < 1e-6 * want.max(1.0),
+                "{a}: {slope} vs {want}"
+            );
+        }
+        // Lighter than the unsoftened map above center, never heavier.
+        let linear = FeelPoint {
+            softening_per_mps2: 0.0,
+            ..p
+        };
+        for a in [0.5, 2.0, 4.0] {
+            let (soft, lin) = (
+                torque_for_intensity(&p, a).unwrap(),
+                torque_for_intensity(&linear, a).unwrap(),
+            );
+            assert!(soft < lin, "{a}: {soft} vs {lin}");
+        }
+    }
+
+    #[test]
+    fn a_softened_map_saturates_and_never_overflows() {
+        let p = FeelPoint {
+            deadband_nm: 0.2,
             gradient_nm_per_mps2: 1.2,
             saturation_mps2: 10.0,
+            softening_per_mps2: 0.78,
         };
-        for a in [0.1, 1.0, 3.0, -5.0, 9.0] {
-            let t = torque_for_intensity(&p, a).unwrap();
-            assert!((intensity_for_torque(&p, t) - a).abs() < 1e-9);
+        for t in [40.0, 1.0e3, 1.0e300, f64::MAX] {
+            let a = intensity_for_torque(&p, t);
+            assert!(a.is_finite() && (a - 10.0).abs() < 1e-12, "{t}: {a}");
+            assert_eq!(intensity_for_torque(&p, -t), -a);
         }
-        assert_eq!(torque_for_intensity(&p, 10.0), None);
     }
 
     #[test]

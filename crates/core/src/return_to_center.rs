@@ -15,7 +15,9 @@
 //! over `torque_filter_s`; the torque is the estimated *hand* torque, so what only accelerates the
 //! wheel's own inertia during a hands-off return does not read as the driver. The desired position
 //! is never farther from center than the wheel, so a driver who returns the wheel lightly but faster
-//! than the trajectory (a light map near zero torque) is never pulled back.
+//! than the trajectory (a light map near zero torque) is never pulled back. A wheel held within
+//! `engage_min_angle_rad` of center does not engage it (there is nothing to return); a wheel let go
+//! does, at any angle.
 
 use crate::error::CalibrationError;
 use crate::schedule::{SCHEDULE_POINTS, SCHEDULE_SPEEDS_MPS};
@@ -78,6 +80,15 @@ pub struct ReturnToCenterCalibration {
     pub disengage_time_s: f64,
     /// Time constant of the low-pass between the ramp and the activation, s.
     pub activation_smoothing_s: f64,
+    /// Column angle off center within which a held wheel does not engage the function, rad. There
+    /// it has nothing to return, and engaged it only held the wheel at center with the position
+    /// loop's stiffness: a driver turning in from a held straight pushed against that hold until
+    /// it had disengaged (2.7 Nm of the lane change's 7.3 Nm turn-in peak, crates/core/README.md,
+    /// "Lane-change effort"). A wheel let go engages it at any angle, and once engaged it returns
+    /// the wheel all the way to center. 0: everywhere (a calibration without it behaves as
+    /// before).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub engage_min_angle_rad: f64,
 }
 
 impl Default for ReturnToCenterCalibration {
@@ -108,6 +119,9 @@ impl Default for ReturnToCenterCalibration {
             // Assumed: a third of the ramp time, which bounds the activation's second derivative
             // at 2 / (0.3 s * 0.1 s) = 67 1/s^2.
             activation_smoothing_s: 0.1,
+            // Assumed: ten times the angle sensor's 0.1 deg step, and the width of a driver's
+            // corrections on a straight (within +-0.5 deg in the lane change's approach).
+            engage_min_angle_rad: 1.0_f64.to_radians(),
         }
     }
 }
@@ -119,7 +133,7 @@ impl ReturnToCenterCalibration {
         check_fields!(f, self,
             breakpoints: speed_breakpoints_mps;
             non_negative: return_gain_per_s, max_return_rate_radps, min_return_rate_radps,
-                arrival_decel_radps2, desired_accel_limit_radps2;
+                arrival_decel_radps2, desired_accel_limit_radps2, engage_min_angle_rad;
             positive: release_torque_nm;
             non_negative: release_delay_s, release_max_rate_radps;
             positive: let_go_accel_radps2;
@@ -270,7 +284,9 @@ pub fn update(
     }
     if libm::fabs(t) > cal.steer_torque_nm || returning_actively || no_return {
         state.wanted = false;
-    } else if state.released_for_s >= cal.release_delay_s {
+    } else if state.released_for_s >= cal.release_delay_s
+        && libm::fabs(wheel_angle_rad) >= cal.engage_min_angle_rad
+    {
         // Once the release has lasted: a torque that passes through zero while the driver
         // steers, however slowly (an on-center weave turns the wheel at a few deg/s), does not
         // engage it.

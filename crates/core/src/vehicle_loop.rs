@@ -18,11 +18,12 @@ use crate::table::smoothstep;
 use crate::validate::{check_fields, Fields};
 use crate::vehicle::VehicleCalibration;
 
-/// Default `kp_speed_share`: a third of `kp` (0.5) up to 20 km/h, all of it from 40 km/h. At
-/// 20 km/h a gain of 0.5 is the largest tried (0.5, 0.6, 1.0, 1.5) that keeps 6 dB / 45 deg with
-/// the steering robot under the plant variations (docs/loop-margins.md).
+/// Default `kp_speed_share`: a quarter of `kp` (0.375) up to 20 km/h, all of it from 40 km/h. At
+/// 20 km/h the steering robot's hold under a 1.5x relaxation length keeps 6 dB / 45 deg with 0.375
+/// (55.6 deg); a third (0.5), the default until return-to-center stopped holding a wheel within
+/// 1 deg of center, left 44.4 deg (docs/loop-margins.md).
 pub const DEFAULT_KP_SPEED_SHARE: [f64; SCHEDULE_POINTS] =
-    [1.0 / 3.0, 1.0 / 3.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0];
+    [0.25, 0.25, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0];
 
 #[cfg(feature = "serde")]
 fn all_of_kp() -> [f64; SCHEDULE_POINTS] {
@@ -208,6 +209,9 @@ pub struct VehicleLoopInput {
     pub steering_wheel_angle_rad: f64,
     /// Speed, m/s.
     pub speed_mps: f64,
+    /// The inverse chassis map's gain at `speed_mps`, rad per m/s^2 ([`angle_per_intensity`];
+    /// the controller looks it up once per step for this loop and the virtual wheel).
+    pub angle_per_intensity_rad_per_mps2: f64,
     /// Freeze the integrator this step (return-to-center active, downstream limited).
     pub freeze_integrator: bool,
     /// Share of the measured lateral acceleration in the intensity, 0..1 (see
@@ -251,7 +255,7 @@ pub fn update(
     coefficients: &VehicleLoopCoefficients,
     dt_s: f64,
 ) -> VehicleLoopOutput {
-    let gain = angle_per_intensity(cal, input.speed_mps);
+    let gain = input.angle_per_intensity_rad_per_mps2;
     let error = input.measured_weight * (input.target_mps2 - input.actual_mps2);
     let steady_prediction = input.steering_wheel_angle_rad / gain;
     if !state.started {
@@ -338,6 +342,10 @@ mod tests {
             measured_mps2: actual,
             steering_wheel_angle_rad: angle,
             speed_mps: 25.0,
+            angle_per_intensity_rad_per_mps2: angle_per_intensity(
+                &Calibration::default().vehicle_loop,
+                25.0,
+            ),
             freeze_integrator: false,
             measured_weight: 1.0,
             correction_weight: 1.0,
@@ -345,12 +353,12 @@ mod tests {
     }
 
     #[test]
-    fn the_proportional_gain_is_a_third_up_to_20_kph_and_all_from_40() {
+    fn the_proportional_gain_is_a_quarter_up_to_20_kph_and_all_from_40() {
         let c = Calibration::default().vehicle_loop;
         let kph = |v: f64| proportional_gain(&c, v / 3.6);
-        assert!((kph(0.0) - c.kp / 3.0).abs() < 1e-12);
-        assert!((kph(20.0) - c.kp / 3.0).abs() < 1e-12);
-        assert!((kph(30.0) - 2.0 * c.kp / 3.0).abs() < 1e-12);
+        assert!((kph(0.0) - c.kp / 4.0).abs() < 1e-12);
+        assert!((kph(20.0) - c.kp / 4.0).abs() < 1e-12);
+        assert!((kph(30.0) - 0.625 * c.kp).abs() < 1e-12);
         assert_eq!(kph(40.0), c.kp);
         assert_eq!(kph(60.0), c.kp);
         assert_eq!(kph(-60.0), c.kp);

@@ -11,6 +11,20 @@ fn default_toml() -> String {
     }
 }
 
+/// The default calibration's TOML without the lines of `key`, parsed (a file written before the
+/// field existed).
+fn parse_without(key: &str) -> Calibration {
+    let old: String = default_toml()
+        .lines()
+        .filter(|l| !l.starts_with(key))
+        .collect::<Vec<_>>()
+        .join("\n");
+    match toml::from_str(&old) {
+        Ok(c) => c,
+        Err(e) => panic!("{e}"),
+    }
+}
+
 fn parse_error(text: &str) -> String {
     match toml::from_str::<Calibration>(text) {
         Ok(_) => panic!("accepted:\n{text}"),
@@ -82,20 +96,38 @@ fn missing_sections_and_keys_are_refused_by_name() {
 #[test]
 fn a_file_without_the_vehicle_loops_speed_share_keeps_kp_at_every_speed() {
     // Written before `vehicle_loop.kp_speed_share` existed: read as all ones, the gain the file
-    // was made with, not the new default's third at low speed.
-    let old: String = default_toml()
-        .lines()
-        .filter(|l| !l.starts_with("kp_speed_share"))
-        .collect::<Vec<_>>()
-        .join("\n");
-    let cal: Calibration = match toml::from_str(&old) {
-        Ok(c) => c,
-        Err(e) => panic!("{e}"),
-    };
+    // was made with, not the new default's quarter at low speed.
+    let cal = parse_without("kp_speed_share");
     assert_eq!(cal.vehicle_loop.kp_speed_share, [1.0; 8]);
     assert_eq!(
         steerfeel_core::vehicle_loop::proportional_gain(&cal.vehicle_loop, 5.0),
         cal.vehicle_loop.kp
     );
     assert_ne!(Calibration::default().vehicle_loop.kp_speed_share, [1.0; 8]);
+}
+
+#[test]
+fn a_file_without_the_maps_softening_keeps_their_gradient() {
+    // Written before `feel.<style>.softening_per_mps2` existed: read as 0, the linear build-up
+    // the file was made with, not the presets' softening.
+    let cal = parse_without("softening_per_mps2");
+    for map in [
+        &cal.feel.aggressive,
+        &cal.feel.normal,
+        &cal.feel.conservative,
+    ] {
+        assert_eq!(map.softening_per_mps2, [0.0; 8]);
+    }
+    assert_ne!(
+        Calibration::default().feel.normal.softening_per_mps2,
+        [0.0; 8]
+    );
+}
+
+#[test]
+fn a_file_without_the_return_to_centers_engage_angle_engages_at_any_angle() {
+    // Written before `return_to_center.engage_min_angle_rad` existed: read as 0, as before.
+    let cal = parse_without("engage_min_angle_rad");
+    assert_eq!(cal.return_to_center.engage_min_angle_rad, 0.0);
+    assert!(Calibration::default().return_to_center.engage_min_angle_rad > 0.0);
 }

@@ -269,16 +269,22 @@ fn measured_torque_gradients_differ_by_style_as_the_presets_say() {
     // path the wheel took (how far it relaxed toward the envelope), so the torque is taken net of
     // the friction the hysteresis reports: the slope of the map the driver steers along.
     let v = 100.0 / 3.6;
+    let cal = Calibration::default();
+    // (measured slope, the map's own slope between the same net torques), Nm/g.
     let grad = |s| {
         let (a1, _, f1) = steady_ay(s, v, 2.0);
         let (a2, _, f2) = steady_ay(s, v, 3.0);
-        ((3.0 - f2) - (2.0 - f1)) / (a2 - a1) * G
+        let (t1, t2) = (2.0 - f1, 3.0 - f2);
+        let p = feel_point(&cal.feel.speed_breakpoints_mps, map_of(&cal.feel, s), v);
+        let design = (t2 - t1) / (intensity_for_torque(&p, t2) - intensity_for_torque(&p, t1)) * G;
+        ((t2 - t1) / (a2 - a1) * G, design)
     };
-    let (ga, gn, gc) = (
+    let (a, n, c) = (
         grad(Style::Aggressive),
         grad(Style::Normal),
         grad(Style::Conservative),
     );
+    let (ga, gn, gc) = (a.0, n.0, c.0);
     eprintln!(
         "gradients at 100 km/h, Nm/g: aggressive {ga:.2} normal {gn:.2} conservative {gc:.2}"
     );
@@ -288,18 +294,17 @@ fn measured_torque_gradients_differ_by_style_as_the_presets_say() {
         ga > 1.2 * gn && gn > 1.2 * gc,
         "aggressive {ga} normal {gn} conservative {gc}"
     );
-    // Design criterion: each style steers along the gradient its feel map is designed for (the
-    // presets' 27 / 19 / 13 Nm/g at 100 km/h), within 5 %. tanh saturation makes the 2-3 Nm
-    // slope a little higher than the 0 g gradient. Measured: 27.13, 19.20, 13.33 Nm/g (0.5 %,
-    // 1.1 %, 2.5 % high).
-    let cal = Calibration::default();
-    for (style, measured) in [
-        (Style::Aggressive, ga),
-        (Style::Normal, gn),
-        (Style::Conservative, gc),
+    // Design criterion: each style steers along the slope its feel map is designed for between
+    // the same net torques, within 5 % (at 0 g the presets' 27 / 19 / 13 Nm/g at 100 km/h; the
+    // normal and conservative maps soften above center, the tanh saturation stiffens all three a
+    // little). Measured with linear maps: 27.13, 19.20, 13.33 Nm/g (0.5 %, 1.1 %, 2.5 % above
+    // the 0 g gradient).
+    for (style, (measured, design)) in [
+        (Style::Aggressive, a),
+        (Style::Normal, n),
+        (Style::Conservative, c),
     ] {
-        let p = feel_point(&cal.feel.speed_breakpoints_mps, map_of(&cal.feel, style), v);
-        let design = p.gradient_nm_per_mps2 * G;
+        eprintln!("{style:?}: {measured:.2} Nm/g, the map's slope {design:.2}");
         assert!(
             (measured / design - 1.0).abs() < 0.05,
             "{style:?}: {measured} Nm/g, designed for {design}"

@@ -221,7 +221,7 @@ fn the_assist_never_runs_away_on_a_varied_plant() {
 // (softer tires) and the lane change's peak torque by up to +40 %. Column friction, relaxation
 // length and sensor delay stay within 15 % but for a few ripple and rate figures. Not loosened.
 #[test]
-#[ignore = "issue 10 bar missed: 66 of 288 feel figures beyond 15 % under the plant variations (88 before 2026-12-22, 75 before the MPC's new held torque and weight); docs/loop-margins.md"]
+#[ignore = "issue 10 bar missed: 72 of 288 feel figures beyond 15 % under the plant variations (66 before the maps softened, 2026-12-22; 88 before the 20 ms torque filter); docs/loop-margins.md"]
 fn feel_metrics_stay_within_15_percent_of_nominal_under_every_variation() {
     let missed = beyond(
         0.15,

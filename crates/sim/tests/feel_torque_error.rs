@@ -127,11 +127,13 @@ fn each_style_feels_closest_to_its_own_target_and_the_baseline_has_none() {
 }
 
 /// Issue 10's bar: `feel_torque_error_rms_nm` at most 0.5 Nm in on-center and lane change on dry,
-/// every style. Missed today with the torque-aware driver (on-center 0.67 / 0.56 / under 0.5 Nm,
-/// lane change 3.4 / 2.4 / 1.6 Nm for aggressive / normal / conservative (3.5 / 3.3 / 3.4 before the virtual wheel's frequency floor); with the earlier servo
-/// driver 0.65 / 0.53 / 0.44 and 3.3 / 3.3 / 3.6); kept as written, not loosened.
+/// every style. Missed today with the torque-aware driver (on-center 0.66 / 0.54 / under 0.5 Nm,
+/// lane change 3.4 / 2.7 / 1.8 Nm for aggressive / normal / conservative; 3.4 / 2.4 / 1.6 before
+/// the maps softened and return-to-center stopped holding near center, 2026-12-22; 3.5 / 3.3 / 3.4
+/// before the virtual wheel's frequency floor; with the earlier servo driver 0.65 / 0.53 / 0.44
+/// and 3.3 / 3.3 / 3.6); kept as written, not loosened.
 #[test]
-#[ignore = "missed: the lane change's felt torque is 1.6-3.4 Nm RMS off the target feel, on-center up to 0.67 Nm (crates/core/README.md)"]
+#[ignore = "missed: the lane change's felt torque is 1.8-3.4 Nm RMS off the target feel, on-center up to 0.66 Nm (crates/core/README.md)"]
 fn feel_torque_error_is_within_half_a_newton_metre_on_dry() {
     let cal = nominal_calibration();
     let mut failures = Vec::new();
@@ -225,7 +227,8 @@ fn peak_nm(r: &RunResult) -> f64 {
 }
 
 /// With the option on, the normal style's dry lane-change effort is within the issue's 1.3x of
-/// the baseline's (the default's is 1.48x, `felt_torque_bars`), and lighter than the default's.
+/// the baseline's (the default's is 1.20x since 2026-12-22, 1.48x before; `felt_torque_bars`), and
+/// lighter than the default's (5.41 against 6.99 Nm).
 #[test]
 fn across_the_torsion_bar_the_normal_lane_change_effort_is_within_1_3x_the_baseline() {
     let baseline = peak_nm(&lane_change(&mut BaselineController::default()));

@@ -200,16 +200,14 @@ fn lane_change_effort_is_ordered_by_style_on_every_road() {
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
-// Bar missed (issue 10, "Effort"): the normal style's lane-change peak is 1.47 / 1.46 / 1.51x the
-// baseline's with the PID tracker (dry / wet / snow: 8.52 / 8.35 / 8.53 Nm against 5.81 / 5.70 /
-// 5.64 Nm; 2026-12-22, 1.48 / 1.52 / 1.54x before the 20 ms filter on the cancelled torque) and 1.38 / 1.40 / 1.42x with the MPC (8.01 / 8.00 / 8.00 Nm; 1.34 / 1.39 / 1.35x before its angle weight went from 3e4 to 1e3, docs/loop-margins.md); on snow 1.70x and 1.78x
-// before the handover engaged at a grip factor of 0.15 (2026-12-22; 0.05 before). On dry the peaks are
-// transients, not the map: the turn-in from a held straight, where return-to-center still holds
-// the reference while it hands over (8.6 Nm at 0.03 m/s^2), and the virtual wheel's lag behind the
-// map at the quick steering of each lane (crates/core/README.md, "Lane-change effort"). Not
-// loosened.
+// Issue 10, "Effort": the normal style's lane-change peak is at most 1.3x the baseline's on every
+// road with both trackers. Met since 2026-12-22 (PID 1.20 / 1.21 / 1.08x, MPC 1.21 / 1.21 /
+// 1.07x, dry / wet / snow) by two changes (crates/core/README.md, "Lane-change effort"): the
+// normal and conservative maps soften with intensity as the car's own assist does, and
+// return-to-center no longer engages on a wheel held within 1 deg of center, so the driver who
+// turns in from a held straight no longer pushes against its hold. Before: 1.47 / 1.46 / 1.51x
+// (PID) and 1.38 / 1.40 / 1.42x (MPC).
 #[test]
-#[ignore = "issue 10 bar missed: the normal style's lane-change peak is 1.38-1.51x the baseline's (bar 1.3x)"]
 fn lane_change_effort_of_the_normal_style_is_near_the_baseline_on_every_road() {
     let mut failures = Vec::new();
     for tracker in Tracker::ALL {

@@ -29,15 +29,24 @@ fn measured_loop_margins_agree_with_python_control() {
         road: RoadSurface::DRY,
     };
     let style = Style::Normal;
+    // The readers are compared where the measured response is clean. Until 2026-12-22 the cases
+    // were hands off at 100 km/h and the MPC with a relaxed hand at 60 km/h; since
+    // return-to-center no longer holds a wheel within 1 deg of center, those loops are the live
+    // personalized loop, and their measured responses are noise-dominated where the readers
+    // must interpolate (hands off: jagged by 2-5 dB and 20-40 deg between neighbouring points
+    // around the wheel's mode at 8-10 Hz, so python-control's spline and our linear reading give
+    // 18.1 against 17.3 dB; MPC relaxed: |L| 15-35 dB with random phase at 0.3-1.3 Hz, where the
+    // spline finds spurious phase crossings). docs/loop-margins.md, "Where the measurement reads
+    // noise".
     let cases: [(&str, HandCondition, f64, Tracker); 3] = [
-        ("pid-off-100", HandCondition::Off, 100.0, Tracker::Pid),
+        ("pid-firm-100", HandCondition::Firm, 100.0, Tracker::Pid),
         (
             "pid-relaxed-100",
             HandCondition::Relaxed,
             100.0,
             Tracker::Pid,
         ),
-        ("mpc-relaxed-60", HandCondition::Relaxed, 60.0, Tracker::Mpc),
+        ("mpc-firm-60", HandCondition::Firm, 60.0, Tracker::Mpc),
     ];
     for (tag, hands, kph, tracker) in cases {
         let mut make = || {

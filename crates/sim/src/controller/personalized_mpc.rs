@@ -39,11 +39,13 @@ use steerfeel_mpc::{
 /// The MPC's weight on the column angle's error behind the core's seam, per 5 ms of horizon
 /// (1/rad^2), against `MpcConfig::default()`'s 3e4 (its tuning on the bare linear plant). In the
 /// closed loop with a hand or the steering robot on the wheel that tuning crossed over near 15 Hz
-/// with 35-46 deg of phase margin; 1e3 is the largest of those measured (3e4, 1e4, 3e3, 2e3, 1e3)
-/// that keeps 6 dB / 45 deg in every condition, every style, nominal and varied
-/// (docs/loop-margins.md, "The MPC's margins"). The reference it tracks is already shaped by the
-/// core, and the feel bars hold with it (`felt_torque_bars`, `mpc_closed_loop`).
-pub const COLUMN_ANGLE_ERROR_WEIGHT_PER_RAD2: f64 = 1.0e3;
+/// with 35-46 deg of phase margin; 1e3 was the largest of those measured (3e4, 1e4, 3e3, 2e3, 1e3)
+/// that kept 6 dB / 45 deg in every condition, every style, nominal and varied, and 5e2 since
+/// return-to-center stopped holding a wheel near center (the conservative map with the robot at
+/// 60 km/h: 44.4 deg with 1e3, 45.7 with 5e2; docs/loop-margins.md, "The MPC's margins"). The
+/// reference it tracks is already shaped by the core, and the feel bars hold with it
+/// (`felt_torque_bars`, `mpc_closed_loop`).
+pub const COLUMN_ANGLE_ERROR_WEIGHT_PER_RAD2: f64 = 5.0e2;
 
 /// Why the MPC-tracked controller could not be built.
 #[derive(Debug, thiserror::Error)]
