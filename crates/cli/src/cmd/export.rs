@@ -57,23 +57,44 @@ pub fn run(cmd: ExportCommand) -> Result<()> {
     }
 }
 
-/// The FMU's shared library: `$STEERFEEL_FMU_LIBRARY`, else `libsteerfeel_controller.so` beside
-/// this executable or in its `deps/` (where cargo builds it with the `steerfeel` binary).
+/// The FMU's shared library: `$STEERFEEL_FMU_LIBRARY`, else the newer of
+/// `libsteerfeel_controller.so` beside this executable and in its `deps/` (cargo builds it in
+/// `deps/` with every build and test, and copies it beside the executable only on `cargo build`,
+/// so the copy beside it can be stale).
 fn library_path() -> Result<PathBuf> {
     if let Some(p) = std::env::var_os(LIBRARY_ENV) {
         return Ok(PathBuf::from(p));
     }
     let exe = std::env::current_exe().context("cannot locate the steerfeel executable")?;
     let dir = exe.parent().unwrap_or(Path::new("."));
-    for candidate in [dir.join(LIBRARY_NAME), dir.join("deps").join(LIBRARY_NAME)] {
-        if candidate.is_file() {
-            return Ok(candidate);
-        }
+    if let Some(newest) =
+        newest_file(&[dir.join(LIBRARY_NAME), dir.join("deps").join(LIBRARY_NAME)])
+    {
+        return Ok(newest);
     }
     bail!(
         "cannot find {LIBRARY_NAME} beside {} (build it with `cargo build -p steerfeel-fmu`, or name it with {LIBRARY_ENV})",
         exe.display()
     )
+}
+
+/// The most recently modified of `candidates` that exist (the first of equals); `None` if none
+/// does.
+fn newest_file(candidates: &[PathBuf]) -> Option<PathBuf> {
+    let mut best: Option<(std::time::SystemTime, &PathBuf)> = None;
+    for c in candidates {
+        let Ok(meta) = std::fs::metadata(c) else {
+            continue;
+        };
+        if !meta.is_file() {
+            continue;
+        }
+        let modified = meta.modified().unwrap_or(std::time::UNIX_EPOCH);
+        if best.is_none_or(|(t, _)| modified > t) {
+            best = Some((modified, c));
+        }
+    }
+    best.map(|(_, p)| p.clone())
 }
 
 fn fmu(args: &FmuArgs) -> Result<()> {
@@ -103,4 +124,35 @@ fn fmu(args: &FmuArgs) -> Result<()> {
         style.name()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::newest_file;
+
+    #[test]
+    fn the_newest_library_wins_over_a_stale_copy() {
+        let dir =
+            std::env::temp_dir().join(format!("steerfeel-export-newest-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let (old, new, missing) = (dir.join("old.so"), dir.join("new.so"), dir.join("none.so"));
+        std::fs::write(&old, b"old").unwrap();
+        std::fs::write(&new, b"new").unwrap();
+        let t = std::time::SystemTime::now();
+        let set = |p: &std::path::Path, age_s: u64| {
+            let f = std::fs::File::options().write(true).open(p).unwrap();
+            f.set_modified(t - std::time::Duration::from_secs(age_s))
+                .unwrap();
+        };
+        set(&old, 3600);
+        set(&new, 10);
+        assert_eq!(newest_file(&[old.clone(), new.clone()]), Some(new.clone()));
+        assert_eq!(newest_file(&[new.clone(), old.clone()]), Some(new.clone()));
+        assert_eq!(
+            newest_file(&[missing.clone(), old.clone()]),
+            Some(old.clone())
+        );
+        assert_eq!(newest_file(&[missing]), None);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
