@@ -250,7 +250,12 @@ pub struct FeelPoint {
 
 /// Interpolates a style's map at `speed_mps`.
 pub fn feel_point(speeds: &[f64], map: &FeelMapCalibration, speed_mps: f64) -> FeelPoint {
-    let at = Located::new(speeds, libm::fabs(speed_mps));
+    point_at(&Located::new(speeds, libm::fabs(speed_mps)), map)
+}
+
+/// A style's map at a speed already located on its breakpoints.
+#[inline]
+fn point_at(at: &Located, map: &FeelMapCalibration) -> FeelPoint {
     FeelPoint {
         deadband_nm: at.interp(&map.deadband_nm),
         gradient_nm_per_mps2: at.interp(&map.gradient_nm_per_mps2),
@@ -397,13 +402,7 @@ impl StyleBlend {
         for s in Style::ALL {
             let w = self.weights[s.index()];
             if w > 0.0 {
-                let map = map_of(feel, s);
-                let p = FeelPoint {
-                    deadband_nm: at.interp(&map.deadband_nm),
-                    gradient_nm_per_mps2: at.interp(&map.gradient_nm_per_mps2),
-                    saturation_mps2: at.interp(&map.saturation_mps2),
-                    softening_per_mps2: at.interp(&map.softening_per_mps2),
-                };
+                let p = point_at(&at, map_of(feel, s));
                 out.target_mps2 += w * intensity_for_torque(&p, intended_torque_nm);
                 out.gradient_nm_per_mps2 += w * p.gradient_nm_per_mps2;
                 let sa = p.softening_per_mps2 * intensity_mps2;
